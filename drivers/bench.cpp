@@ -1,0 +1,122 @@
+#include "bench.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include "lbm/single_phase.hpp"
+
+#ifndef LEAP_ARCH_FLAGS
+#define LEAP_ARCH_FLAGS "unknown"
+#endif
+
+namespace leap::drivers {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// STREAM triad a = b + s c (McCalpin), 3 x 8 bytes per element, arrays far beyond cache.
+double stream_triad_gbs(int threads) {
+  omp_set_num_threads(threads);
+  const std::size_t n = std::size_t(1) << 25;  // 256 MiB per array
+  std::unique_ptr<double[]> a(new double[n]), b(new double[n]), c(new double[n]);
+  const std::ptrdiff_t N = std::ptrdiff_t(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < N; ++i) a[i] = 0, b[i] = 1, c[i] = 2;
+  double best = 1e30;
+  for (int rep = 0; rep < 8; ++rep) {
+    const auto t0 = Clock::now();
+    const double s = 3.0;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < N; ++i) a[i] = b[i] + s * c[i];
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  if (a[n / 2] != 7.0) throw std::logic_error("STREAM triad result is wrong");
+  return 24.0 * double(n) / best / 1e9;
+}
+
+std::string cpu_model() {
+  std::ifstream f("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  std::map<int, double> stream;
+  for (int t : o.threads) stream[t] = stream_triad_gbs(t);
+  if (!o.json) {
+    std::cout << fmt::format("leap bench: {} | compiled with {} | OpenMP max threads {}\n", cpu_model(), LEAP_ARCH_FLAGS,
+                             omp_get_num_procs());
+    for (auto [t, g] : stream) std::cout << fmt::format("STREAM triad, {} thread(s): {:.1f} GB/s\n", t, g);
+    std::cout << fmt::format("{:>7} {:>6} {:>7} {:>15} {:>7} {:>9} {:>8} {:>10} {:>8} {:>7}\n", "lattice", "real", "size",
+                             "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
+  }
+  std::vector<std::string> rows;
+  for (int size : o.sizes)
+    for (const auto& lat : o.lattices)
+      for (const auto& prec : o.precisions)
+        for (const auto& col : o.collisions) {
+          lbm::SinglePhaseConfig cfg;
+          cfg.block = {size, size, size};
+          cfg.lattice = lat == "D3Q27" ? lbm::LatticeKind::d3q27 : lbm::LatticeKind::d3q19;
+          cfg.precision = prec == "float" ? lbm::Precision::float32 : lbm::Precision::float64;
+          cfg.collision = col == "bgk" ? lbm::CollisionKind::bgk
+                          : col == "trt" ? lbm::CollisionKind::trt : lbm::CollisionKind::central_moment;
+          cfg.omega = 1.0 / 0.55;
+          auto solver = lbm::make_single_phase(cfg);
+          lbm::FlowField init;
+          init.resize(size, size, size);
+          std::fill(init.ux.begin(), init.ux.end(), 0.02);
+          solver->initialize_equilibrium(init);
+          for (int t : o.threads) {
+            omp_set_num_threads(t);
+            solver->step();
+            solver->step();
+            long steps = 0;
+            const auto t0 = Clock::now();
+            double el = 0;
+            while (el < o.min_time || steps < 4) {
+              solver->step();
+              solver->step();
+              steps += 2;
+              el = std::chrono::duration<double>(Clock::now() - t0).count();
+            }
+            const double cells = double(size) * size * size;
+            const double mlups = cells * double(steps) / el / 1e6;
+            const double bpc = double(solver->bytes_per_cell_update());
+            const double gbs = mlups * 1e6 * bpc / 1e9;
+            const double frac = gbs / stream[t];
+            if (o.json) {
+              rows.push_back(fmt::format(
+                  "{{\"model\": \"single-phase\", \"lattice\": \"{}\", \"precision\": \"{}\", \"collision\": \"{}\", "
+                  "\"threads\": {}, \"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, "
+                  "\"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, \"stream_fraction\": {:.4f}, \"steps\": {}, "
+                  "\"compiled\": \"{}\"}}",
+                  lat, prec, col, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
+            } else {
+              std::cout << fmt::format("{:>7} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}\n", lat, prec,
+                                       size, col, t, mlups, long(bpc), gbs, 100 * frac, steps)
+                        << std::flush;
+            }
+          }
+        }
+  if (o.json) {
+    std::cout << "[\n";
+    for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "  " << rows[i] << (i + 1 < rows.size() ? ",\n" : "\n");
+    std::cout << "]\n";
+  }
+  return 0;
+}
+
+}  // namespace leap::drivers

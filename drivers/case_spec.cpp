@@ -1,0 +1,162 @@
+#include "case_spec.hpp"
+
+#include <cmath>
+
+#include "toml_reader.hpp"
+
+namespace leap::drivers {
+
+namespace {
+
+constexpr double kHuge = 1e30;
+
+int axis_index(Section& s, const std::string& key, const std::string& v) {
+  if (v == "x") return 0;
+  if (v == "y") return 1;
+  if (v == "z") return 2;
+  s.fail(key, "expected \"x\", \"y\" or \"z\"");
+}
+
+FaceSpec read_face(Section& b, const std::string& key) {
+  static const std::vector<std::string> types{"periodic", "no_slip", "free_slip", "moving_wall"};
+  auto to_type = [](const std::string& t) {
+    if (t == "periodic") return lbm::FaceType::periodic;
+    if (t == "no_slip") return lbm::FaceType::no_slip;
+    if (t == "free_slip") return lbm::FaceType::free_slip;
+    return lbm::FaceType::moving_wall;
+  };
+  FaceSpec f;
+  const toml::node* n = b.node(key);
+  if (!n) b.fail(key, "missing boundary condition (one of periodic, no_slip, free_slip, moving_wall)");
+  if (n->is_string()) {
+    Section tmp = b;  // re-read through choice for the message
+    f.type = to_type(tmp.choice(key, types, ""));
+    if (f.type == lbm::FaceType::moving_wall) b.fail(key, "a moving_wall needs a velocity: { type = \"moving_wall\", velocity = [u, v, w] }");
+    return f;
+  }
+  Section t = b.table(key);
+  const std::string type = t.choice("type", types, "");
+  if (type.empty()) t.fail("type", "missing required key (periodic, no_slip, free_slip or moving_wall)");
+  f.type = to_type(type);
+  if (f.type == lbm::FaceType::moving_wall) {
+    auto v = t.vec3("velocity", "m/s");
+    if (!v) t.fail("velocity", "missing required key for a moving_wall (m/s)");
+    f.velocity = *v;
+  }
+  t.check_unused();
+  return f;
+}
+
+}  // namespace
+
+CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
+  CaseSpec c;
+  c.dir = case_dir;
+  c.file = case_dir / "case.toml";
+  if (!std::filesystem::is_directory(case_dir))
+    throw CaseError(case_dir.string() + ": not a case directory (it does not exist)");
+  if (!std::filesystem::exists(c.file))
+    throw CaseError(c.file.string() + ": missing file (a case directory holds case.toml)");
+  CaseReader r(c.file.string(), overrides);
+  const std::string file = c.file.string();
+
+  Section& cs = r.section("case");
+  c.name = cs.string("name").value_or(std::filesystem::absolute(case_dir).lexically_normal().filename().string());
+  if (c.name.empty()) c.name = "case";
+  c.description = cs.string("description").value_or("");
+
+  Section& d = r.section("domain");
+  if (!d.present()) throw CaseError(case_message(file, 0, "[domain]", "missing required section"));
+  c.dx = d.required_number("dx", 0, kHuge, true, "m");
+  auto cells = d.ivec3("cells", 1, 100000);
+  auto size = d.vec3("size", "m");
+  if (cells && size) d.fail("size", "give either cells or size, not both");
+  if (!cells && !size) d.fail("cells", "missing: give cells = [nx, ny, nz] or size = [Lx, Ly, Lz] (m)");
+  if (cells) {
+    for (int a = 0; a < 3; ++a) c.cells[a] = int((*cells)[a]);
+  } else {
+    for (int a = 0; a < 3; ++a) {
+      const double n = (*size)[a] / c.dx;
+      if (!((*size)[a] > 0) || std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n) || std::round(n) < 1)
+        d.fail("size", "each extent must be a positive whole multiple of dx (" + std::to_string((*size)[a]) +
+                            " m / " + std::to_string(c.dx) + " m = " + std::to_string(n) + ")");
+      c.cells[a] = int(std::round(n));
+    }
+  }
+  c.origin = d.vec3("origin", "m").value_or(std::array<double, 3>{0, 0, 0});
+
+  Section& fl = r.section("fluid");
+  c.density = fl.number("density", 1000.0, 0, kHuge, true, "kg/m^3");
+  auto nu = fl.number("kinematic_viscosity", 0, kHuge, true, "m^2/s");
+  auto mu = fl.number("dynamic_viscosity", 0, kHuge, true, "Pa s");
+  if (nu && mu) fl.fail("dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
+  if (!nu && !mu) fl.fail("kinematic_viscosity", "missing: give kinematic_viscosity (m^2/s) or dynamic_viscosity (Pa s)");
+  c.kinematic_viscosity = nu ? *nu : *mu / c.density;
+
+  Section& t = r.section("time");
+  if (!t.present()) throw CaseError(case_message(file, 0, "[time]", "missing required section"));
+  c.end_time = t.required_number("end_time", 0, kHuge, true, "s");
+  c.peak_speed = t.required_number("peak_speed", 0, kHuge, true, "m/s");
+  auto dt = t.number("dt", 0, kHuge, true, "s");
+  auto tau = t.number("tau", 0.5, kHuge, true);
+  auto ulat = t.number("lattice_velocity", 0, 0.5, true);
+  const int given = int(bool(dt)) + int(bool(tau)) + int(bool(ulat));
+  if (given != 1)
+    t.fail(given ? "dt" : "end_time", "give exactly one of dt (s), tau, or lattice_velocity (for the peak speed)");
+  c.time_line = t.line_of(dt ? "dt" : tau ? "tau" : "lattice_velocity");
+  if (dt) { c.dt_rule = TimeStepRule::dt; c.dt_value = *dt; }
+  if (tau) { c.dt_rule = TimeStepRule::tau; c.dt_value = *tau; }
+  if (ulat) { c.dt_rule = TimeStepRule::lattice_velocity; c.dt_value = *ulat; }
+
+  Section& l = r.section("lattice");
+  const std::string vs = l.choice("velocity_set", {"D3Q19", "D3Q27"}, "D3Q19");
+  c.lattice = vs == "D3Q19" ? lbm::LatticeKind::d3q19 : lbm::LatticeKind::d3q27;
+  const std::string col = l.choice("collision", {"bgk", "trt", "central_moment"}, "central_moment");
+  c.collision = col == "bgk" ? lbm::CollisionKind::bgk
+                : col == "trt" ? lbm::CollisionKind::trt : lbm::CollisionKind::central_moment;
+  const std::string pr = l.choice("precision", {"double", "float"}, "double");
+  c.precision = pr == "double" ? lbm::Precision::float64 : lbm::Precision::float32;
+  c.trt_magic = l.number("trt_magic", 3.0 / 16.0, 0, kHuge, true);
+  c.bulk_rate = l.number("bulk_rate", 1.0, 0, 2, true);
+
+  Section& f = r.section("forcing");
+  c.acceleration = f.vec3("acceleration", "m/s^2").value_or(std::array<double, 3>{0, 0, 0});
+
+  Section& b = r.section("boundary");
+  if (!b.present()) throw CaseError(case_message(file, 0, "[boundary]", "missing required section (x_min ... z_max)"));
+  for (int k = 0; k < 6; ++k) c.faces[k] = read_face(b, lbm::face_name(k));
+  for (int a = 0; a < 3; ++a) {
+    const bool p0 = c.faces[2 * a].type == lbm::FaceType::periodic;
+    const bool p1 = c.faces[2 * a + 1].type == lbm::FaceType::periodic;
+    if (p0 != p1) b.fail(lbm::face_name(2 * a + (p0 ? 1 : 0)), "periodic faces come in pairs: both or neither of " +
+                                                                std::string(lbm::face_name(2 * a)) + " and " + lbm::face_name(2 * a + 1));
+  }
+
+  Section& in = r.section("initial");
+  c.initial_velocity = in.vec3("velocity", "m/s").value_or(std::array<double, 3>{0, 0, 0});
+  if (in.has("shear_wave")) {
+    Section sw = in.table("shear_wave");
+    ShearWaveSpec s;
+    s.amplitude = sw.required_number("amplitude", 0, kHuge, true, "m/s");
+    s.velocity_axis = axis_index(sw, "velocity_axis", sw.string("velocity_axis").value_or("x"));
+    s.wave_axis = axis_index(sw, "wave_axis", sw.string("wave_axis").value_or("y"));
+    if (s.wave_axis == s.velocity_axis) sw.fail("wave_axis", "must differ from velocity_axis (a shear wave is transverse)");
+    s.modes = int(sw.integer("modes", 1, 1000).value_or(1));
+    sw.check_unused();
+    c.shear_wave = s;
+  }
+
+  Section& o = r.section("output");
+  c.output_dir = case_dir / o.string("directory").value_or("output");
+  c.fields_every = o.number("fields_every", 0.0, 0, kHuge, false, "s");
+  c.series_every = o.number("series_every", 0.0, 0, kHuge, false, "s");
+  if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure"})) c.fields = *fl2;
+
+  Section& g = r.section("guard");
+  c.max_lattice_velocity = g.number("max_lattice_velocity", 0.35, 0, 0.57735, true);
+
+  r.check_unused();
+  return c;
+}
+
+}  // namespace leap::drivers

@@ -1,0 +1,68 @@
+#pragma once
+// A case directory's case.toml, read into SI quantities and checked before any compute.
+// Every key is documented once in docs/case-format.md.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lbm/boundary.hpp"
+#include "lbm/single_phase.hpp"
+
+namespace leap::drivers {
+
+struct FaceSpec {
+  lbm::FaceType type = lbm::FaceType::periodic;
+  std::array<double, 3> velocity{0, 0, 0};  // m/s (moving_wall)
+};
+
+struct ShearWaveSpec {
+  double amplitude = 0;  // m/s
+  int velocity_axis = 0, wave_axis = 1, modes = 1;
+};
+
+enum class TimeStepRule { dt, tau, lattice_velocity };
+
+struct CaseSpec {
+  std::filesystem::path dir, file;
+  std::string name, description;
+  // [domain]
+  std::array<int, 3> cells{1, 1, 1};
+  double dx = 0;                                  // m
+  std::array<double, 3> origin{0, 0, 0};          // m
+  // [fluid]
+  double density = 1000;                          // kg/m^3
+  double kinematic_viscosity = 0;                 // m^2/s
+  // [time]
+  TimeStepRule dt_rule = TimeStepRule::dt;
+  double dt_value = 0;                            // s, tau or lattice velocity per rule
+  double peak_speed = 0;                          // m/s, expected peak flow speed
+  double end_time = 0;                            // s
+  int time_line = 0;                              // line of the key that fixes dt (messages)
+  // [lattice]
+  lbm::LatticeKind lattice = lbm::LatticeKind::d3q19;
+  lbm::CollisionKind collision = lbm::CollisionKind::central_moment;
+  lbm::Precision precision = lbm::Precision::float64;
+  double trt_magic = 3.0 / 16.0;
+  double bulk_rate = 1.0;
+  // [forcing]
+  std::array<double, 3> acceleration{0, 0, 0};    // m/s^2
+  // [boundary]
+  std::array<FaceSpec, 6> faces{};
+  // [initial]
+  std::array<double, 3> initial_velocity{0, 0, 0};  // m/s
+  std::optional<ShearWaveSpec> shear_wave;
+  // [output]
+  std::filesystem::path output_dir;
+  double fields_every = 0;                        // s, 0: first and last only
+  double series_every = 0;                        // s, 0: end_time / 1000
+  std::vector<std::string> fields{"density", "velocity", "pressure"};
+  // [guard]
+  double max_lattice_velocity = 0.35;
+};
+
+// Reads CASE_DIR/case.toml (with --set overrides) and validates it. Throws CaseError.
+CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides = {});
+
+}  // namespace leap::drivers

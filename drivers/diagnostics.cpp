@@ -1,0 +1,66 @@
+#include "diagnostics.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace leap::drivers {
+
+Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
+  struct Plane {
+    double mass = 0, ke = 0, umax2 = 0, mx = 0, my = 0, mz = 0;
+    bool finite = true;
+    std::array<int, 3> worst{0, 0, 0}, bad{-1, -1, -1};
+  };
+  std::vector<Plane> planes(std::size_t(f.nz));
+#pragma omp parallel for schedule(static)
+  for (int z = 0; z < f.nz; ++z) {
+    Plane p;
+    for (int y = 0; y < f.ny; ++y)
+      for (int x = 0; x < f.nx; ++x) {
+        const std::size_t k = f.index(x, y, z);
+        const double r = f.rho[k], a = f.ux[k], b = f.uy[k], c = f.uz[k];
+        const double u2 = a * a + b * b + c * c;
+        if (!std::isfinite(r) || !std::isfinite(u2)) {
+          if (p.finite) p.bad = {x, y, z};
+          p.finite = false;
+          continue;
+        }
+        p.mass += r;
+        p.ke += 0.5 * r * u2;
+        p.mx += a;
+        p.my += b;
+        p.mz += c;
+        if (u2 > p.umax2) {
+          p.umax2 = u2;
+          p.worst = {x, y, z};
+        }
+      }
+    planes[std::size_t(z)] = p;
+  }
+  Diagnostics d;
+  double mass = 0, ke = 0, umax2 = 0, m[3] = {0, 0, 0};
+  for (const Plane& p : planes) {
+    mass += p.mass;
+    ke += p.ke;
+    m[0] += p.mx;
+    m[1] += p.my;
+    m[2] += p.mz;
+    if (!p.finite && d.finite) {
+      d.finite = false;
+      d.worst_cell = p.bad;
+    }
+    if (d.finite && p.umax2 > umax2) {
+      umax2 = p.umax2;
+      d.worst_cell = p.worst;
+    }
+  }
+  const double n = double(f.nx) * double(f.ny) * double(f.nz);
+  d.mass = u.mass_to_si(mass);
+  d.kinetic_energy = u.energy_to_si(ke);
+  d.max_lattice_velocity = std::sqrt(umax2);
+  d.max_speed = u.velocity_to_si(d.max_lattice_velocity);
+  for (int a = 0; a < 3; ++a) d.mean_velocity[a] = u.velocity_to_si(m[a] / n);
+  return d;
+}
+
+}  // namespace leap::drivers

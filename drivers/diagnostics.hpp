@@ -1,0 +1,25 @@
+#pragma once
+// Global diagnostics of a flow field: reductions in a fixed order (per z-plane partial sums,
+// then planes in sequence), so they are bitwise independent of the thread count and become
+// block reductions unchanged under MPI.
+#include <array>
+#include <cstddef>
+
+#include "lbm/single_phase.hpp"
+#include "units.hpp"
+
+namespace leap::drivers {
+
+struct Diagnostics {
+  double mass = 0;                 // kg
+  double kinetic_energy = 0;       // J
+  double max_speed = 0;            // m/s
+  double max_lattice_velocity = 0;
+  std::array<double, 3> mean_velocity{0, 0, 0};  // m/s, volume average
+  bool finite = true;
+  std::array<int, 3> worst_cell{0, 0, 0};  // cell of max speed, or first non-finite value
+};
+
+Diagnostics diagnose(const lbm::FlowField& f, const Units& u);
+
+}  // namespace leap::drivers

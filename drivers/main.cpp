@@ -1,0 +1,58 @@
+// The `leap` command: run, check and benchmark case directories.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "bench.hpp"
+#include "run.hpp"
+#include "toml_reader.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"LEAP: lattice-Boltzmann engine for free-surface fluid-structure interaction"};
+  app.require_subcommand(1);
+
+  leap::drivers::RunOptions run;
+  std::string run_dir;
+  std::string out_dir;
+  auto* r = app.add_subcommand("run", "run a case directory (case.toml, SI units)");
+  r->add_option("case_dir", run_dir, "case directory")->required();
+  r->add_option("--output,-o", out_dir, "output directory (default: [output] directory in the case)");
+  r->add_option("--set", run.overrides, "override a case key: section.key=value (TOML value)");
+  auto* steps = r->add_option("--steps", run.steps, "stop after N time steps");
+  auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)");
+  steps->excludes(until);
+
+  std::string check_dir;
+  std::vector<std::string> check_sets;
+  auto* c = app.add_subcommand("check", "validate a case directory and print its unit conversion");
+  c->add_option("case_dir", check_dir, "case directory")->required();
+  c->add_option("--set", check_sets, "override a case key: section.key=value");
+
+  leap::drivers::BenchOptions bench;
+  auto* b = app.add_subcommand("bench", "time the fused collide-stream kernel against STREAM bandwidth");
+  b->add_option("--sizes", bench.sizes, "cubic box edges (cells)")->delimiter(',');
+  b->add_option("--lattices", bench.lattices, "D3Q19,D3Q27")->delimiter(',')->check(CLI::IsMember({"D3Q19", "D3Q27"}));
+  b->add_option("--precisions", bench.precisions, "double,float")->delimiter(',')->check(CLI::IsMember({"double", "float"}));
+  b->add_option("--collisions", bench.collisions, "bgk,trt,central_moment")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"bgk", "trt", "central_moment"}));
+  b->add_option("--threads", bench.threads, "thread counts")->delimiter(',');
+  b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration");
+  b->add_flag("--json", bench.json, "machine-readable output, one row per configuration");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*r) {
+      if (!out_dir.empty()) run.output = out_dir;
+      return leap::drivers::run_case(run_dir, run);
+    }
+    if (*c) return leap::drivers::check_case(check_dir, check_sets);
+    if (*b) return leap::drivers::run_bench(bench);
+  } catch (const leap::drivers::CaseError& e) {
+    std::cerr << "leap: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "leap: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,169 @@
+#include "output.hpp"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <iostream>
+#include <stdexcept>
+
+namespace leap::drivers {
+
+namespace {
+
+void h5_check(herr_t e, const std::string& what) {
+  if (e < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+
+void write_dataset(hid_t file, const char* name, const std::vector<double>& data, const std::vector<hsize_t>& dims) {
+  hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+  hid_t set = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  h5_check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+void write_attribute(hid_t obj, const char* name, double v) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  h5_check(H5Awrite(a, H5T_NATIVE_DOUBLE, &v), name);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
+}  // namespace
+
+FieldWriter::FieldWriter(std::filesystem::path out_dir, const CaseSpec& c, const Units& u)
+    : dir_(std::move(out_dir)), xdmf_(dir_ / "fields.xdmf"), case_(c), units_(u) {
+  std::filesystem::create_directories(dir_ / "fields");
+}
+
+std::filesystem::path FieldWriter::write(long step, double time, const lbm::FlowField& f) {
+  const std::string rel = fmt::format("fields/fields_{:08d}.h5", step);
+  const std::filesystem::path path = dir_ / rel;
+  hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error("HDF5: cannot create " + path.string());
+  const std::size_t n = f.rho.size();
+  const std::vector<hsize_t> dims{hsize_t(f.nz), hsize_t(f.ny), hsize_t(f.nx)};
+  std::vector<double> buf(n);
+  for (const std::string& name : case_.fields) {
+    if (name == "density") {
+      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.density_to_si(f.rho[k]);
+      write_dataset(file, "density", buf, dims);
+    } else if (name == "pressure") {
+      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.pressure_to_si(f.rho[k]);
+      write_dataset(file, "pressure", buf, dims);
+    } else if (name == "velocity") {
+      std::vector<double> v(3 * n);
+      for (std::size_t k = 0; k < n; ++k) {
+        v[3 * k] = units_.velocity_to_si(f.ux[k]);
+        v[3 * k + 1] = units_.velocity_to_si(f.uy[k]);
+        v[3 * k + 2] = units_.velocity_to_si(f.uz[k]);
+      }
+      write_dataset(file, "velocity", v, {dims[0], dims[1], dims[2], 3});
+    }
+  }
+  write_attribute(file, "time", time);
+  write_attribute(file, "step", double(step));
+  write_attribute(file, "dx", units_.dx);
+  H5Fclose(file);
+  snapshots_.push_back({step, time, rel});
+  write_xdmf();
+  return path;
+}
+
+void FieldWriter::write_xdmf() const {
+  const auto& c = case_;
+  const int nx = c.cells[0], ny = c.cells[1], nz = c.cells[2];
+  std::string s = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n";
+  s += "  <Grid Name=\"" + c.name + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Snapshot& sn : snapshots_) {
+    s += fmt::format("   <Grid Name=\"step_{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", sn.step, sn.time);
+    // 3DCoRectMesh lists node counts and origin/spacing in z, y, x order.
+    s += fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", nz + 1, ny + 1, nx + 1);
+    s += "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
+    s += fmt::format("     <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">{:.17g} {:.17g} {:.17g}</DataItem>\n",
+                     c.origin[2], c.origin[1], c.origin[0]);
+    s += fmt::format("     <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">{:.17g} {:.17g} {:.17g}</DataItem>\n",
+                     c.dx, c.dx, c.dx);
+    s += "    </Geometry>\n";
+    for (const std::string& name : c.fields) {
+      const bool vec = name == "velocity";
+      s += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", name, vec ? "Vector" : "Scalar");
+      s += fmt::format("     <DataItem Dimensions=\"{} {} {}{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/{}</DataItem>\n",
+                       nz, ny, nx, vec ? " 3" : "", sn.file, name);
+      s += "    </Attribute>\n";
+    }
+    s += "   </Grid>\n";
+  }
+  s += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::filesystem::path tmp = xdmf_.string() + ".tmp";
+  {
+    std::ofstream o(tmp);
+    o << s;
+  }
+  std::filesystem::rename(tmp, xdmf_);
+}
+
+SeriesWriter::SeriesWriter(const std::filesystem::path& file) : out_(file) {
+  out_ << "step,time_s,mass_kg,kinetic_energy_J,max_speed_m_s,max_lattice_velocity,mean_velocity_x_m_s,"
+          "mean_velocity_y_m_s,mean_velocity_z_m_s\n";
+}
+
+void SeriesWriter::write(long step, double time, const Diagnostics& d) {
+  out_ << fmt::format("{},{:.10g},{:.15g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", step, time, d.mass,
+                      d.kinetic_energy, d.max_speed, d.max_lattice_velocity, d.mean_velocity[0], d.mean_velocity[1],
+                      d.mean_velocity[2]);
+  out_.flush();
+}
+
+Log::Log(const std::filesystem::path& file) : out_(file) {}
+
+void Log::print(const std::string& s) {
+  std::cout << s << std::flush;
+  out_ << s << std::flush;
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\', o += ch;
+    else if (ch == '\n') o += "\\n";
+    else if (static_cast<unsigned char>(ch) < 0x20) o += fmt::format("\\u{:04x}", int(ch));
+    else o += ch;
+  }
+  return o + "\"";
+}
+
+JsonObject& JsonObject::add(const std::string& k, double v) {
+  items_.emplace_back(k, std::isfinite(v) ? fmt::format("{:.17g}", v) : "null");
+  return *this;
+}
+JsonObject& JsonObject::add(const std::string& k, long v) {
+  items_.emplace_back(k, std::to_string(v));
+  return *this;
+}
+JsonObject& JsonObject::add(const std::string& k, const std::string& v) {
+  items_.emplace_back(k, json_string(v));
+  return *this;
+}
+JsonObject& JsonObject::add(const std::string& k, bool v) {
+  items_.emplace_back(k, v ? "true" : "false");
+  return *this;
+}
+JsonObject& JsonObject::add_raw(const std::string& k, const std::string& json) {
+  items_.emplace_back(k, json);
+  return *this;
+}
+
+std::string JsonObject::str(int indent) const {
+  const std::string pad(std::size_t(indent + 2), ' '), end(std::size_t(indent), ' ');
+  std::string s = "{\n";
+  for (std::size_t i = 0; i < items_.size(); ++i)
+    s += pad + json_string(items_[i].first) + ": " + items_[i].second + (i + 1 < items_.size() ? ",\n" : "\n");
+  return s + end + "}";
+}
+
+}  // namespace leap::drivers

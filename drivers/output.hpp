@@ -1,0 +1,70 @@
+#pragma once
+// What a run writes: HDF5 field snapshots indexed by one XDMF file (ParaView: File > Open >
+// fields.xdmf, "Xdmf Reader"), the CSV time series, summary.json and the log.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "case_spec.hpp"
+#include "diagnostics.hpp"
+#include "units.hpp"
+
+namespace leap::drivers {
+
+class FieldWriter {
+ public:
+  FieldWriter(std::filesystem::path out_dir, const CaseSpec& c, const Units& u);
+  // Writes fields/fields_<step>.h5 and rewrites fields.xdmf; returns the HDF5 path.
+  std::filesystem::path write(long step, double time, const lbm::FlowField& f);
+  const std::filesystem::path& xdmf() const { return xdmf_; }
+
+ private:
+  void write_xdmf() const;
+  struct Snapshot {
+    long step;
+    double time;
+    std::string file;  // relative to out_dir
+  };
+  std::filesystem::path dir_, xdmf_;
+  const CaseSpec& case_;
+  Units units_;
+  std::vector<Snapshot> snapshots_;
+};
+
+class SeriesWriter {
+ public:
+  explicit SeriesWriter(const std::filesystem::path& file);
+  void write(long step, double time, const Diagnostics& d);
+
+ private:
+  std::ofstream out_;
+};
+
+// A log that tees to the terminal.
+class Log {
+ public:
+  explicit Log(const std::filesystem::path& file);
+  void print(const std::string& s);  // line(s), to stdout and the log
+
+ private:
+  std::ofstream out_;
+};
+
+// Minimal JSON object writer for summary.json.
+class JsonObject {
+ public:
+  JsonObject& add(const std::string& key, double v);
+  JsonObject& add(const std::string& key, long v);
+  JsonObject& add(const std::string& key, const std::string& v);
+  JsonObject& add(const std::string& key, bool v);
+  JsonObject& add_raw(const std::string& key, const std::string& json);
+  std::string str(int indent = 0) const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> items_;
+};
+
+std::string json_string(const std::string& s);
+
+}  // namespace leap::drivers

@@ -1,0 +1,197 @@
+#include "run.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <iostream>
+#include <numbers>
+
+#include "case_spec.hpp"
+#include "diagnostics.hpp"
+#include "lbm/single_phase.hpp"
+#include "output.hpp"
+#include "toml_reader.hpp"
+#include "units.hpp"
+
+namespace leap::drivers {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+lbm::SinglePhaseConfig solver_config(const CaseSpec& c, const Conversion& v) {
+  lbm::SinglePhaseConfig s;
+  s.block = {c.cells[0], c.cells[1], c.cells[2]};
+  for (int k = 0; k < 6; ++k) {
+    s.faces[k].type = c.faces[k].type;
+    for (int a = 0; a < 3; ++a) s.faces[k].velocity[a] = v.units.velocity_to_lattice(c.faces[k].velocity[a]);
+  }
+  s.lattice = c.lattice;
+  s.collision = c.collision;
+  s.precision = c.precision;
+  s.omega = v.omega;
+  s.trt_magic = c.trt_magic;
+  s.omega_bulk = c.bulk_rate;
+  // Force density rho a with the lattice reference density 1 (weakly compressible limit).
+  for (int a = 0; a < 3; ++a) s.force[a] = v.units.acceleration_to_lattice(c.acceleration[a]);
+  return s;
+}
+
+lbm::FlowField initial_field(const CaseSpec& c, const Units& u) {
+  lbm::FlowField f;
+  f.resize(c.cells[0], c.cells[1], c.cells[2]);
+  const double u0[3] = {u.velocity_to_lattice(c.initial_velocity[0]), u.velocity_to_lattice(c.initial_velocity[1]),
+                        u.velocity_to_lattice(c.initial_velocity[2])};
+  std::vector<double>* comp[3] = {&f.ux, &f.uy, &f.uz};
+  for (int z = 0; z < f.nz; ++z)
+    for (int y = 0; y < f.ny; ++y)
+      for (int x = 0; x < f.nx; ++x) {
+        const std::size_t k = f.index(x, y, z);
+        for (int a = 0; a < 3; ++a) (*comp[a])[k] = u0[a];
+        if (c.shear_wave) {
+          const auto& s = *c.shear_wave;
+          const int p[3] = {x, y, z};
+          const double phase = 2 * std::numbers::pi * s.modes * (p[s.wave_axis] + 0.5) / c.cells[s.wave_axis];
+          (*comp[s.velocity_axis])[k] += u.velocity_to_lattice(s.amplitude) * std::sin(phase);
+        }
+      }
+  return f;
+}
+
+}  // namespace
+
+int check_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
+  const CaseSpec c = read_case(case_dir, overrides);
+  const Conversion v = derive_conversion(c);
+  std::cout << describe(c, v) << "ok          " << c.file.string() << " is valid\n";
+  return 0;
+}
+
+int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
+  const CaseSpec c = read_case(case_dir, opt.overrides);
+  const Conversion conv = derive_conversion(c);
+  const Units& u = conv.units;
+  const std::filesystem::path out = opt.output.value_or(c.output_dir);
+  std::filesystem::create_directories(out);
+  Log log(out / "log.txt");
+  log.print(describe(c, conv));
+  log.print(fmt::format("threads     {} (OpenMP)\noutput      {}\n", omp_get_max_threads(), out.string()));
+
+  long total = std::max(1L, long(std::ceil(c.end_time / u.dt - 1e-9)));
+  if (opt.until) total = std::max(1L, long(std::ceil(*opt.until / u.dt - 1e-9)));
+  if (opt.steps) total = *opt.steps;
+  const long series_steps = c.series_every > 0 ? std::max(1L, std::lround(c.series_every / u.dt)) : std::max(1L, total / 1000);
+  const long field_steps = c.fields_every > 0 ? std::max(1L, std::lround(c.fields_every / u.dt)) : 0;
+
+  auto solver = lbm::make_single_phase(solver_config(c, conv));
+  lbm::FlowField field = initial_field(c, u);
+  solver->initialize_equilibrium(field);
+
+  FieldWriter fields(out, c, u);
+  SeriesWriter series(out / "series.csv");
+  solver->macroscopic(field);
+  const Diagnostics d0 = diagnose(field, u);
+  series.write(0, 0.0, d0);
+  fields.write(0, 0.0, field);
+  Diagnostics last = d0;
+
+  const bool tty = isatty(STDOUT_FILENO);
+  const auto start = Clock::now();
+  auto last_print = start;
+  double stepping = 0;  // wall seconds spent in solver steps
+  std::string status = "completed", message;
+  long n = 0;
+  const double cells = double(solver->block().interior_cells());
+  while (n < total) {
+    const auto t0 = Clock::now();
+    solver->step();
+    stepping += std::chrono::duration<double>(Clock::now() - t0).count();
+    ++n;
+    const bool series_due = n % series_steps == 0 || n == total;
+    const bool field_due = (field_steps > 0 && n % field_steps == 0) || n == total;
+    if (series_due || field_due) {
+      solver->macroscopic(field);
+      last = diagnose(field, u);
+      series.write(n, n * u.dt, last);
+      if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity) {
+        const auto& w = last.worst_cell;
+        status = "blow_up";
+        message = fmt::format(
+            "blow-up at step {} (t = {:.6g} s): {} at cell ({}, {}, {}), position ({:.4g}, {:.4g}, {:.4g}) m", n, n * u.dt,
+            last.finite ? fmt::format("lattice velocity {:.4f} above the guard {}", last.max_lattice_velocity,
+                                      c.max_lattice_velocity)
+                        : std::string("non-finite density or velocity"),
+            w[0], w[1], w[2], c.origin[0] + (w[0] + 0.5) * c.dx, c.origin[1] + (w[1] + 0.5) * c.dx,
+            c.origin[2] + (w[2] + 0.5) * c.dx);
+        fields.write(n, n * u.dt, field);
+        break;
+      }
+      if (field_due) fields.write(n, n * u.dt, field);
+    }
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_print).count();
+    if (since > (tty ? 1.0 : 10.0) || n == total) {
+      last_print = now;
+      const double wall = std::chrono::duration<double>(now - start).count();
+      const double mlups = cells * n / stepping / 1e6;
+      const std::string line = fmt::format("step {}/{} ({:.1f}%)  t = {:.6g} s  {:.1f} MLUPS  max u_lat {:.4f}  ETA {}",
+                                           n, total, 100.0 * n / total, n * u.dt, mlups, last.max_lattice_velocity,
+                                           duration(wall / n * (total - n)));
+      std::cout << (tty ? "\r" : "") << line << (tty ? "   " : "\n") << std::flush;
+    }
+  }
+  if (tty) std::cout << "\n";
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const double mlups = cells * n / std::max(stepping, 1e-12) / 1e6;
+  if (!message.empty()) log.print("error       " + message + "\n");
+  log.print(fmt::format("done        {} steps, t = {:.6g} s, wall {:.2f} s, {:.2f} MLUPS (solver), status {}\n", n,
+                        n * u.dt, wall, mlups, status));
+
+  JsonObject fin;
+  fin.add("mass_kg", last.mass)
+      .add("mass_drift", d0.mass > 0 ? (last.mass - d0.mass) / d0.mass : 0.0)
+      .add("kinetic_energy_J", last.kinetic_energy)
+      .add("max_speed_m_s", last.max_speed)
+      .add("max_lattice_velocity", last.max_lattice_velocity);
+  std::string warnings = "[";
+  for (std::size_t i = 0; i < conv.warnings.size(); ++i) warnings += (i ? ", " : "") + json_string(conv.warnings[i]);
+  warnings += "]";
+  JsonObject s;
+  s.add("case", c.name)
+      .add("status", status)
+      .add("message", message)
+      .add("steps", n)
+      .add("simulated_time_s", n * u.dt)
+      .add("wall_time_s", wall)
+      .add("mlups", mlups)
+      .add("threads", long(omp_get_max_threads()))
+      .add_raw("cells", fmt::format("[{}, {}, {}]", c.cells[0], c.cells[1], c.cells[2]))
+      .add("lattice", lbm::lattice_name(c.lattice))
+      .add("collision", lbm::collision_name(c.collision))
+      .add("precision", lbm::precision_name(c.precision))
+      .add("dx_m", u.dx)
+      .add("dt_s", u.dt)
+      .add("tau", conv.tau)
+      .add("nu_lattice", conv.nu_lattice)
+      .add("peak_lattice_velocity", conv.peak_lattice_velocity)
+      .add("lattice_mach", conv.mach)
+      .add_raw("final", fin.str(2))
+      .add_raw("warnings", warnings)
+      .add("fields", std::string("fields.xdmf"))
+      .add("series", std::string("series.csv"));
+  std::ofstream(out / "summary.json") << s.str() << "\n";
+  return status == "completed" ? 0 : 3;
+}
+
+}  // namespace leap::drivers

@@ -1,0 +1,21 @@
+#pragma once
+// `leap run` and `leap check`: a case directory from file to results.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace leap::drivers {
+
+struct RunOptions {
+  std::optional<std::filesystem::path> output;  // overrides [output] directory
+  std::vector<std::string> overrides;           // --set section.key=value
+  std::optional<long> steps;                    // stop after N steps
+  std::optional<double> until;                  // stop at this simulated time (s)
+};
+
+// Exit codes: 0 done, 2 bad input (nothing computed), 3 blow-up (diagnostic and fields written).
+int run_case(const std::filesystem::path& case_dir, const RunOptions& opt);
+int check_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides);
+
+}  // namespace leap::drivers

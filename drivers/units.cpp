@@ -1,0 +1,80 @@
+#include "units.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "toml_reader.hpp"
+
+namespace leap::drivers {
+
+Conversion derive_conversion(const CaseSpec& c) {
+  Conversion v;
+  Units& u = v.units;
+  u.dx = c.dx;
+  u.rho0 = c.density;
+  const double nu = c.kinematic_viscosity;
+  switch (c.dt_rule) {
+    case TimeStepRule::dt: u.dt = c.dt_value; break;
+    case TimeStepRule::tau: u.dt = (c.dt_value - 0.5) / 3.0 * c.dx * c.dx / nu; break;
+    case TimeStepRule::lattice_velocity: u.dt = c.dt_value * c.dx / c.peak_speed; break;
+  }
+  v.nu_lattice = u.viscosity_to_lattice(nu);
+  v.tau = 0.5 + 3.0 * v.nu_lattice;  // c_s^2 = 1/3
+  v.omega = 1.0 / v.tau;
+  v.peak_lattice_velocity = u.velocity_to_lattice(c.peak_speed);
+  v.mach = v.peak_lattice_velocity * std::sqrt(3.0);
+  const auto& a = c.acceleration;
+  v.acceleration_lattice = u.acceleration_to_lattice(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
+  v.reynolds_cell = v.peak_lattice_velocity / v.nu_lattice;
+
+  const std::string file = c.file.string();
+  auto refuse = [&](const std::string& msg) {
+    throw CaseError(case_message(file, c.time_line, "[time]", msg));
+  };
+  if (v.peak_lattice_velocity >= c.max_lattice_velocity)
+    refuse(fmt::format("unstable parameters: the peak speed {} m/s is {:.4f} in lattice units, above the "
+                       "guard [guard] max_lattice_velocity = {}; reduce dt (or dx/peak_speed)",
+                       c.peak_speed, v.peak_lattice_velocity, c.max_lattice_velocity));
+  if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse("unstable parameters: tau must exceed 1/2");
+  if (v.peak_lattice_velocity > 0.1 * (1 + 1e-9))
+    v.warnings.push_back(fmt::format("lattice velocity {:.3f} (Mach {:.3f}) above 0.1: compressibility errors grow as Ma^2",
+                                     v.peak_lattice_velocity, v.mach));
+  if (v.tau - 0.5 < 0.01 && c.collision != lbm::CollisionKind::central_moment)
+    v.warnings.push_back(fmt::format("tau - 1/2 = {:.2e} is close to the stability bound of {}; use collision = \"central_moment\"",
+                                     v.tau - 0.5, lbm::collision_name(c.collision)));
+  if (v.tau - 0.5 < 1e-3)
+    v.warnings.push_back(fmt::format("tau - 1/2 = {:.2e}: the flow is far beyond what the lattice resolves (cell Reynolds {:.0f}); "
+                                     "stability rests on the collision operator", v.tau - 0.5, v.reynolds_cell));
+  if (v.tau > 3.0)
+    v.warnings.push_back(fmt::format("tau = {:.3f} > 3: bounce-back walls lose accuracy; reduce dt", v.tau));
+  if (v.acceleration_lattice > 1e-3)
+    v.warnings.push_back(fmt::format("body-force acceleration {:.2e} in lattice units is large (> 1e-3)", v.acceleration_lattice));
+  for (int k = 0; k < 6; ++k) {
+    const auto& w = c.faces[k].velocity;
+    const double s = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (s > c.peak_speed * (1 + 1e-12))
+      v.warnings.push_back(fmt::format("{} moves at {} m/s, faster than [time] peak_speed = {} m/s", lbm::face_name(k), s, c.peak_speed));
+  }
+  return v;
+}
+
+std::string describe(const CaseSpec& c, const Conversion& v) {
+  const Units& u = v.units;
+  std::string s;
+  s += fmt::format("case        {} ({})\n", c.name, c.file.string());
+  s += fmt::format("grid        {} x {} x {} cells, dx = {:.6g} m, lattice {}, collision {}, {}\n", c.cells[0], c.cells[1],
+                   c.cells[2], u.dx, lbm::lattice_name(c.lattice), lbm::collision_name(c.collision),
+                   lbm::precision_name(c.precision));
+  s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
+                   std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);
+  s += fmt::format("fluid       rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",
+                   c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
+  s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",
+                   c.peak_speed, v.peak_lattice_velocity, v.mach, v.reynolds_cell);
+  s += fmt::format("forcing     |a| = {:.6g} m/s^2 -> {:.4e} lattice\n", v.acceleration_lattice * u.dx / (u.dt * u.dt),
+                   v.acceleration_lattice);
+  for (const auto& w : v.warnings) s += "warning     " + w + "\n";
+  return s;
+}
+
+}  // namespace leap::drivers

@@ -1,0 +1,29 @@
+#pragma once
+// A block of cells with one ghost layer on every side (DESIGN 7): the unit of domain
+// decomposition. Fields are flat arrays over the padded block, x fastest (STYLE 4).
+#include <array>
+#include <cstddef>
+
+#include "descriptors.hpp"
+
+namespace leap::lbm {
+
+struct Block {
+  int nx = 1, ny = 1, nz = 1;  // interior cells
+
+  std::ptrdiff_t sx() const { return nx + 2; }
+  std::ptrdiff_t sxy() const { return sx() * (ny + 2); }
+  std::size_t padded_cells() const { return std::size_t(sxy()) * std::size_t(nz + 2); }
+  std::size_t interior_cells() const { return std::size_t(nx) * std::size_t(ny) * std::size_t(nz); }
+  // x, y, z may be -1 or n (ghost layer).
+  std::size_t index(int x, int y, int z) const {
+    return std::size_t((z + 1) * sxy() + (y + 1) * sx() + (x + 1));
+  }
+  std::ptrdiff_t offset(const Vel& c) const { return c[0] + c[1] * sx() + c[2] * sxy(); }
+  std::array<int, 3> extent() const { return {nx, ny, nz}; }
+  bool inside(const std::array<int, 3>& p) const {
+    return p[0] >= 0 && p[0] < nx && p[1] >= 0 && p[1] < ny && p[2] >= 0 && p[2] < nz;
+  }
+};
+
+}  // namespace leap::lbm

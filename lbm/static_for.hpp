@@ -1,0 +1,46 @@
+#pragma once
+// Compile-time loops over lattice directions: the body sees the direction as a constant, so
+// zero velocity components vanish from the arithmetic (IEEE rules forbid the compiler from
+// dropping 0 * x on its own).
+#include <type_traits>
+#include <utility>
+
+#include "descriptors.hpp"
+
+namespace leap::lbm {
+
+template <int N, class F>
+inline __attribute__((always_inline)) void static_for(F&& f) {
+  [&]<int... I>(std::integer_sequence<int, I...>) {
+    (f(std::integral_constant<int, I>{}), ...);
+  }(std::make_integer_sequence<int, N>{});
+}
+
+template <int C, class T>
+inline T times(T x) {
+  if constexpr (C == 1) return x;
+  else if constexpr (C == -1) return -x;
+  else return T(C) * x;
+}
+
+// c_i . (x, y, z) with only the non-zero components of c_i.
+template <class D, int I, class T>
+inline T cdot(T x, T y, T z) {
+  constexpr int a = D::c[I][0], b = D::c[I][1], d = D::c[I][2];
+  if constexpr (a == 0 && b == 0 && d == 0) return T(0);
+  else if constexpr (a == 0 && b == 0) return times<d>(z);
+  else if constexpr (a == 0 && d == 0) return times<b>(y);
+  else if constexpr (b == 0 && d == 0) return times<a>(x);
+  else if constexpr (a == 0) return times<b>(y) + times<d>(z);
+  else if constexpr (b == 0) return times<a>(x) + times<d>(z);
+  else if constexpr (d == 0) return times<a>(x) + times<b>(y);
+  else return times<a>(x) + times<b>(y) + times<d>(z);
+}
+
+// acc += C * x, skipped at compile time when C == 0.
+template <int C, class T>
+inline void accumulate(T& acc, T x) {
+  if constexpr (C != 0) acc += times<C>(x);
+}
+
+}  // namespace leap::lbm

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# LEAP build front end. Every command first installs missing Debian packages,
+# configures into build/ (Release) and builds, then acts:
+#   ./make.sh build
+#   ./make.sh run [CASE_DIR] [leap run options]   (default case: validation/lid_driven_cavity)
+#   ./make.sh test                                 (ctest: unit tests + quick validations)
+#   ./make.sh validate [NAME ...]                  (full validations, writes validation/report/)
+#   ./make.sh bench [leap bench options]
+# Environment: LEAP_CMAKE_ARGS (extra cmake arguments, e.g. -DLEAP_NATIVE=ON), LEAP_JOBS.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(cmake g++ make pkg-config libeigen3-dev libassimp-dev libhdf5-dev hdf5-tools
+  libsundials-dev libtomlplusplus-dev libcli11-dev libfmt-dev libgtest-dev
+  python3-numpy python3-matplotlib python3-h5py)
+
+ensure_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "make.sh: installing missing Debian packages: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "make.sh: need root (or sudo) to install ${missing[*]}" >&2; exit 1; }
+    sudo=sudo
+  fi
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+build() {
+  ensure_packages
+  # shellcheck disable=SC2086
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${LEAP_CMAKE_ARGS:-} >/dev/null
+  cmake --build build -j "${LEAP_JOBS:-$(nproc)}"
+}
+
+cmd="${1:-build}"
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  build) build ;;
+  run)
+    build
+    case_dir="validation/lid_driven_cavity"
+    if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then case_dir="$1"; shift; fi
+    exec build/leap run "$case_dir" "$@" ;;
+  test)
+    build
+    exec ctest --test-dir build --output-on-failure ;;
+  validate)
+    build
+    exec /usr/bin/python3 validation/run.py --leap build/leap "$@" ;;
+  bench)
+    build
+    exec build/leap bench "$@" ;;
+  *)
+    echo "usage: ./make.sh {build|run [CASE_DIR] [options]|test|validate [NAME ...]|bench [options]}" >&2
+    exit 2 ;;
+esac
