@@ -124,7 +124,11 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
 
   Section& b = r.section("boundary");
   if (!b.present()) throw CaseError(case_message(file, 0, "[boundary]", "missing required section (x_min ... z_max)"));
-  for (int k = 0; k < 6; ++k) c.faces[k] = read_face(b, lbm::face_name(k));
+  for (int k = 0; k < 6; ++k) {
+    c.faces[k] = read_face(b, lbm::face_name(k));
+    if (c.faces[k].velocity[k / 2] != 0)
+      b.fail(lbm::face_name(k), "a moving_wall slides in its own plane: the velocity component normal to the face must be 0");
+  }
   for (int a = 0; a < 3; ++a) {
     const bool p0 = c.faces[2 * a].type == lbm::FaceType::periodic;
     const bool p1 = c.faces[2 * a + 1].type == lbm::FaceType::periodic;

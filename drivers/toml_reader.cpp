@@ -14,8 +14,9 @@ std::string case_message(const std::string& file, int line, const std::string& w
   return s.str();
 }
 
-Section::Section(const toml::table* t, std::string name, std::string file, int line)
-    : table_(t), name_(std::move(name)), file_(std::move(file)), line_(line) {}
+Section::Section(const toml::table* t, std::string name, std::string file, int line,
+                 const std::set<std::string>* overridden)
+    : table_(t), name_(std::move(name)), file_(std::move(file)), line_(line), overridden_(overridden) {}
 
 bool Section::has(const std::string& key) const { return table_ && table_->contains(key); }
 
@@ -26,6 +27,8 @@ int Section::line_of(const std::string& key) const {
 }
 
 void Section::fail(const std::string& key, const std::string& msg) const {
+  if (overridden_ && overridden_->count(name_ + "." + key))
+    throw CaseError("--set " + name_ + "." + key + " (overriding " + file_ + "): [" + name_ + "] " + key + ": " + msg);
   std::string file = file_;
   int line = line_;
   if (table_) {
@@ -172,7 +175,7 @@ Section Section::table(const std::string& key) {
   if (!n) return Section(nullptr, name_ + "." + key, file_, line_);
   const toml::table* t = n->as_table();
   if (!t) fail(key, "expected a table");
-  return Section(t, name_ + "." + key, file_, int(t->source().begin.line));
+  return Section(t, name_ + "." + key, file_, int(t->source().begin.line), overridden_);
 }
 
 void Section::check_unused() const {
@@ -215,6 +218,7 @@ CaseReader::CaseReader(const std::string& path, const std::vector<std::string>& 
       t = (*t)[parts[i]].as_table();
       if (!t) throw CaseError("--set " + o + ": " + parts[i] + " is not a table");
     }
+    overridden_.insert(path_key);
     parsed.get("v")->visit([&](auto& v) { t->insert_or_assign(parts.back(), v); });
   }
 }
@@ -227,7 +231,7 @@ Section& CaseReader::section(const std::string& name) {
     t = n->as_table();
     if (!t) throw CaseError(case_message(file_, int(n->source().begin.line), name, "expected a [" + name + "] table"));
   }
-  sections_.emplace_back(t, name, file_, t ? int(t->source().begin.line) : 0);
+  sections_.emplace_back(t, name, file_, t ? int(t->source().begin.line) : 0, &overridden_);
   return sections_.back();
 }
 

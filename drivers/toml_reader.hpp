@@ -25,7 +25,8 @@ std::string case_message(const std::string& file, int line, const std::string& w
 
 class Section {
  public:
-  Section(const toml::table* t, std::string name, std::string file, int line);
+  Section(const toml::table* t, std::string name, std::string file, int line,
+          const std::set<std::string>* overridden = nullptr);
 
   bool present() const { return table_ != nullptr; }
   bool has(const std::string& key) const;
@@ -60,6 +61,7 @@ class Section {
   std::string name_, file_;
   int line_;
   std::set<std::string> used_;
+  const std::set<std::string>* overridden_;  // "section.key" paths set with --set
 };
 
 class CaseReader {
@@ -76,6 +78,7 @@ class CaseReader {
   std::string file_;
   std::deque<Section> sections_;
   std::set<std::string> used_sections_;
+  std::set<std::string> overridden_;
 };
 
 }  // namespace leap::drivers

@@ -12,7 +12,9 @@
 // moving wall adds 2 w_i rho0 c_i.u_w / c_s^2); otherwise periodic faces wrap and free-slip
 // faces reflect the normal component (specular reflection, a symmetry plane: v = 0,
 // du/dn = dw/dn = 0, the paper's top boundary). At edges where a wall meets another face the wall
-// wins; a moving-wall velocity applies only when every wall the link crosses moves.
+// wins. A link that crosses a moving wall takes its velocity even where it also crosses a fixed
+// wall: then the moving-wall terms of every cell of the face sum to zero (a tangential wall
+// velocity injects no mass), so a closed box conserves mass exactly, lid edges included.
 // Later, MPI replaces the periodic links between blocks with messages; nothing else changes.
 #include <array>
 #include <cstddef>
@@ -64,7 +66,7 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
           const auto& c = D::c[i];
           std::array<int, 3> from{x - c[0], y - c[1], z - c[2]};  // where f_i comes from
           if (b.inside(from)) continue;
-          bool wall = false, all_walls_move = true;
+          bool wall = false, moving = false;
           std::array<double, 3> uw{0, 0, 0};
           std::array<bool, 3> crossed{}, periodic{}, mirror{};
           for (int a = 0; a < 3; ++a) {
@@ -72,8 +74,7 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
             crossed[a] = true;
             const Face& f = faces[2 * a + (from[a] < 0 ? 0 : 1)];
             if (f.type == FaceType::no_slip || f.type == FaceType::moving_wall) {
-              if (f.type == FaceType::moving_wall && all_walls_move) uw = f.velocity;
-              if (f.type == FaceType::no_slip) all_walls_move = false;
+              if (f.type == FaceType::moving_wall && !moving) uw = f.velocity, moving = true;
               wall = true;
             } else if (f.type == FaceType::periodic) {
               periodic[a] = true;
@@ -83,7 +84,6 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
           }
           const int o = D::opp[i];
           if (wall) {
-            if (!all_walls_move) uw = {0, 0, 0};
             const double add = 2.0 * D::w[i] * (c[0] * uw[0] + c[1] * uw[1] + c[2] * uw[2]) / D::cs2;
             links.pre_odd.push_back({flat(o, from), flat(i, p), add});
             links.post_odd.push_back({flat(i, p), flat(o, from), add});

@@ -1,1 +1,27 @@
+# Unit tests (GoogleTest) and output checks, run by ctest.
+add_executable(leap_tests
+  test_boundary.cpp
+  test_case_file.cpp
+  test_collision.cpp
+  test_descriptors.cpp
+  test_determinism.cpp
+  test_units.cpp)
+target_link_libraries(leap_tests PRIVATE leap_drivers GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(leap_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+add_test(NAME output.hdf5_xdmf_series_summary
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py $<TARGET_FILE:leap>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_channel ${CMAKE_BINARY_DIR}/test-output/tiny_channel)
+set_tests_properties(output.hdf5_xdmf_series_summary PROPERTIES LABELS output TIMEOUT 120)
+
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+  add_test(NAME output.paraview_opens_xdmf
+    COMMAND ${PVPYTHON} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.py
+            ${CMAKE_BINARY_DIR}/test-output/tiny_channel)
+  set_tests_properties(output.paraview_opens_xdmf PROPERTIES LABELS output TIMEOUT 180
+    DEPENDS output.hdf5_xdmf_series_summary)
+else()
+  message(WARNING "pvpython not found: the ParaView check of the XDMF output is not registered")
+endif()

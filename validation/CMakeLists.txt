@@ -1,1 +1,11 @@
-
+# Quick versions of the validation checks (validation/<name>/check.py --quick), run by ctest -L validation.
+# The full versions and the Markdown report: /usr/bin/python3 validation/run.py --leap build/leap
+# The checks need /usr/bin/python3 with numpy, h5py and matplotlib.
+set(LEAP_VALIDATION_QUICK poiseuille shear_wave lid_driven_cavity)
+foreach(name IN LISTS LEAP_VALIDATION_QUICK)
+  add_test(NAME validation.${name}.quick
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}/check.py --quick
+                   --leap $<TARGET_FILE:leap> --report ${CMAKE_BINARY_DIR}/validation/report-quick)
+  # each quick check takes under a minute on 2 cores; the timeout leaves room for a loaded machine
+  set_tests_properties(validation.${name}.quick PROPERTIES TIMEOUT 300 LABELS validation)
+endforeach()

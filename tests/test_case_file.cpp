@@ -1,0 +1,151 @@
+// Bad input stops before any compute with a message naming the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "drivers/case_spec.hpp"
+#include "drivers/toml_reader.hpp"
+#include "drivers/units.hpp"
+
+using namespace leap::drivers;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kValid = R"([case]
+name = "t"
+[domain]
+cells = [8, 8, 1]
+dx = 0.001
+[fluid]
+kinematic_viscosity = 1e-6
+[time]
+peak_speed = 0.01
+lattice_velocity = 0.05
+end_time = 1.0
+[boundary]
+x_min = "periodic"
+x_max = "periodic"
+y_min = "no_slip"
+y_max = { type = "moving_wall", velocity = [0.01, 0, 0] }
+z_min = "periodic"
+z_max = "periodic"
+)";
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("leap_case_test_" + name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << text;
+  return dir;
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+// Reads (and converts) the case; returns the error message, or "" if it is accepted.
+std::string error_of(const std::string& name, const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    const CaseSpec c = read_case(write_case(name, text), sets);
+    derive_conversion(c);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CaseFile, ValidCaseIsAcceptedInSIUnits) {
+  const CaseSpec c = read_case(write_case("valid", kValid));
+  EXPECT_EQ(c.cells, (std::array<int, 3>{8, 8, 1}));
+  EXPECT_DOUBLE_EQ(c.faces[3].velocity[0], 0.01);
+  EXPECT_EQ(c.faces[2].type, leap::lbm::FaceType::no_slip);
+}
+
+TEST(CaseFile, MalformedTomlNamesFileAndLine) {
+  const std::string e = error_of("malformed", replace(kValid, "dx = 0.001", "dx = = 0.001"));
+  EXPECT_NE(e.find("case.toml:5"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed TOML"), std::string::npos) << e;
+}
+
+TEST(CaseFile, UnknownKeyNamesLineAndKey) {
+  const std::string e = error_of("unknown", replace(kValid, "dx = 0.001", "dx = 0.001\ndxx = 2"));
+  EXPECT_NE(e.find("case.toml:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("[domain] dxx"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+}
+
+TEST(CaseFile, UnknownSectionIsAnError) {
+  const std::string e = error_of("section", std::string(kValid) + "[fluids]\ndensity = 3\n");
+  EXPECT_NE(e.find("case.toml:19"), std::string::npos) << e;
+  EXPECT_NE(e.find("fluids"), std::string::npos) << e;
+}
+
+TEST(CaseFile, WrongTypeNamesKey) {
+  const std::string e = error_of("type", replace(kValid, "dx = 0.001", "dx = \"fine\""));
+  EXPECT_NE(e.find("case.toml:5: [domain] dx: expected a number"), std::string::npos) << e;
+}
+
+TEST(CaseFile, OutOfRangeValueNamesRange) {
+  const std::string e = error_of("range", replace(kValid, "kinematic_viscosity = 1e-6", "kinematic_viscosity = -1e-6"));
+  EXPECT_NE(e.find("case.toml:7: [fluid] kinematic_viscosity"), std::string::npos) << e;
+  EXPECT_NE(e.find("outside the allowed range"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MissingRequiredKeyIsNamed) {
+  const std::string e = error_of("missing", replace(kValid, "end_time = 1.0\n", ""));
+  EXPECT_NE(e.find("[time] end_time: missing required key"), std::string::npos) << e;
+  EXPECT_NE(e.find("case.toml:8"), std::string::npos) << e;  // line of [time]
+}
+
+TEST(CaseFile, BadChoiceListsAllowedValues) {
+  const std::string e = error_of("choice", replace(kValid, "y_min = \"no_slip\"", "y_min = \"noslip\""));
+  EXPECT_NE(e.find("case.toml:15: [boundary] y_min"), std::string::npos) << e;
+  EXPECT_NE(e.find("\"no_slip\""), std::string::npos) << e;
+}
+
+TEST(CaseFile, UnpairedPeriodicFaceIsRefused) {
+  const std::string e = error_of("pair", replace(kValid, "x_max = \"periodic\"", "x_max = \"no_slip\""));
+  EXPECT_NE(e.find("case.toml:14: [boundary] x_max"), std::string::npos) << e;
+  EXPECT_NE(e.find("pairs"), std::string::npos) << e;
+}
+
+TEST(CaseFile, MissingCaseFileIsNamed) {
+  const fs::path dir = fs::temp_directory_path() / "leap_case_test_empty";
+  fs::create_directories(dir);
+  fs::remove(dir / "case.toml");
+  try {
+    read_case(dir);
+    FAIL() << "accepted a directory without case.toml";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("case.toml: missing file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseFile, UnstableParametersAreRefusedWithLine) {
+  // u_lat = 0.5 of the peak speed is beyond the guard (0.35) and near the speed of sound.
+  const std::string e = error_of("unstable", replace(kValid, "lattice_velocity = 0.05", "dt = 0.05"));
+  EXPECT_NE(e.find("case.toml:10: [time]"), std::string::npos) << e;
+  EXPECT_NE(e.find("unstable parameters"), std::string::npos) << e;
+}
+
+TEST(CaseFile, SetOverridesAndReportsItsOrigin) {
+  const CaseSpec c = read_case(write_case("set", kValid), {"domain.dx=0.002", "lattice.collision=\"trt\""});
+  EXPECT_DOUBLE_EQ(c.dx, 0.002);
+  EXPECT_EQ(c.collision, leap::lbm::CollisionKind::trt);
+  const std::string e = error_of("set_bad", kValid, {"domain.dx=-1"});
+  EXPECT_NE(e.find("--set domain.dx"), std::string::npos) << e;
+  const std::string u = error_of("set_unknown", kValid, {"domain.spacing=1"});
+  EXPECT_NE(u.find("[domain] spacing: unknown key"), std::string::npos) << u;
+}
+
+TEST(CaseFile, SizeMustBeWholeMultipleOfDx) {
+  const std::string e = error_of("size", replace(kValid, "cells = [8, 8, 1]", "size = [0.0085, 0.008, 0.001]"));
+  EXPECT_NE(e.find("[domain] size"), std::string::npos) << e;
+  EXPECT_NE(e.find("whole multiple"), std::string::npos) << e;
+}
