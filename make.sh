@@ -3,7 +3,8 @@
 # configures into build/ (Release) and builds, then acts:
 #   ./make.sh build
 #   ./make.sh run [CASE_DIR] [leap run options]   (default case: validation/lid_driven_cavity)
-#   ./make.sh test                                 (ctest: unit tests + quick validations)
+#   ./make.sh test                                 (ctest: unit tests + quick validations, then the
+#                                                   unit tests again under AddressSanitizer/UBSan)
 #   ./make.sh validate [NAME ...]                  (full validations, writes validation/report/)
 #   ./make.sh bench [leap bench options]
 # Environment: LEAP_CMAKE_ARGS (extra cmake arguments, e.g. -DLEAP_NATIVE=ON), LEAP_JOBS.
@@ -12,7 +13,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make pkg-config libeigen3-dev libassimp-dev libhdf5-dev hdf5-tools
   libsundials-dev libtomlplusplus-dev libcli11-dev libfmt-dev libgtest-dev
-  python3-numpy python3-matplotlib python3-h5py)
+  python3-numpy python3-matplotlib python3-h5py paraview python3-paraview)
 
 ensure_packages() {
   local missing=()
@@ -48,7 +49,13 @@ case "$cmd" in
     exec build/leap run "$case_dir" "$@" ;;
   test)
     build
-    exec ctest --test-dir build --output-on-failure ;;
+    ctest --test-dir build --output-on-failure
+    echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)"
+    # shellcheck disable=SC2086
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake --build build-asan -j "${LEAP_JOBS:-$(nproc)}" --target leap_tests
+    exec env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      build-asan/tests/leap_tests --gtest_brief=1 ;;
   validate)
     build
     exec /usr/bin/python3 validation/run.py --leap build/leap "$@" ;;

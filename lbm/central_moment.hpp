@@ -32,7 +32,7 @@ struct RelaxedCentral {
 };
 
 template <class D, class T, bool Forced>
-inline RelaxedCentral<T> relax_central_moments(const T (&f)[D::Q], T omega, T omega_bulk,
+[[gnu::always_inline]] inline RelaxedCentral<T> relax_central_moments(const T (&f)[D::Q], T omega, T omega_bulk,
                                                 const std::array<T, 3>& F) {
   T drho = 0, jx = 0, jy = 0, jz = 0, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
   static_for<D::Q>([&](auto I) {
@@ -82,7 +82,7 @@ inline RelaxedCentral<T> relax_central_moments(const T (&f)[D::Q], T omega, T om
 
 // Central moments (k0, k1, k2) about u of a three-velocity line -> populations at c = -1, 0, +1.
 template <class T>
-inline void central_to_populations(T k0, T k1, T k2, T u, T& fm, T& f0, T& fp) {
+[[gnu::always_inline]] inline void central_to_populations(T k0, T k1, T k2, T u, T& fm, T& f0, T& fp) {
   const T m1 = k1 + u * k0;
   const T m2 = k2 + T(2) * u * k1 + u * u * k0;
   f0 = k0 - m2;
@@ -91,7 +91,7 @@ inline void central_to_populations(T k0, T k1, T k2, T u, T& fm, T& f0, T& fp) {
 }
 
 template <class T>
-inline void d3q27_back_transform(const RelaxedCentral<T>& r, T (&out)[3][3][3]) {
+[[gnu::always_inline]] inline void d3q27_back_transform(const RelaxedCentral<T>& r, T (&out)[3][3][3]) {
   const T cs2 = T(1) / T(3), cs4 = cs2 * cs2, cs6 = cs4 * cs2;
   // K[a][b][c]: post-collision central moments.
   T K[3][3][3] = {};
@@ -194,7 +194,7 @@ constexpr bool central_moment_nonzero(int a, int b, int c) {
 }
 
 template <class D, class T>
-inline void generic_back_transform(const RelaxedCentral<T>& r, T (&f)[D::Q]) {
+[[gnu::always_inline]] inline void generic_back_transform(const RelaxedCentral<T>& r, T (&f)[D::Q]) {
   const T cs2 = T(D::cs2);
   T K[3][3][3] = {};
   K[0][0][0] = r.rho;
@@ -239,7 +239,7 @@ inline void generic_back_transform(const RelaxedCentral<T>& r, T (&f)[D::Q]) {
 }
 
 template <class D, class T, bool Forced>
-inline void central_moment_collide(T (&f)[D::Q], T omega, T omega_bulk, const std::array<T, 3>& F) {
+[[gnu::always_inline]] inline void central_moment_collide(T (&f)[D::Q], T omega, T omega_bulk, const std::array<T, 3>& F) {
   const RelaxedCentral<T> r = relax_central_moments<D, T, Forced>(f, omega, omega_bulk, F);
   if constexpr (D::Q == 27) {
     T out[3][3][3];

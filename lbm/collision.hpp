@@ -18,7 +18,7 @@ struct CellMoments {
 };
 
 template <class D, class T>
-inline CellMoments<T> density_momentum(const T (&f)[D::Q]) {
+[[gnu::always_inline]] inline CellMoments<T> density_momentum(const T (&f)[D::Q]) {
   CellMoments<T> m{0, 0, 0, 0, 0};
   static_for<D::Q>([&](auto I) {
     constexpr int i = I;
@@ -32,7 +32,7 @@ inline CellMoments<T> density_momentum(const T (&f)[D::Q]) {
 }
 
 template <bool Forced, class T>
-inline std::array<T, 3> forced_velocity(const CellMoments<T>& m, const std::array<T, 3>& F) {
+[[gnu::always_inline]] inline std::array<T, 3> forced_velocity(const CellMoments<T>& m, const std::array<T, 3>& F) {
   const T inv = T(1) / m.rho;
   if constexpr (Forced)
     return {(m.jx + T(0.5) * F[0]) * inv, (m.jy + T(0.5) * F[1]) * inv, (m.jz + T(0.5) * F[2]) * inv};
@@ -46,7 +46,7 @@ struct BGK {
   T omega;
   std::array<T, 3> F{0, 0, 0};
 
-  [[gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
     const auto m = density_momentum<D, T>(f);
     const auto [ux, uy, uz] = forced_velocity<Forced>(m, F);
     const T usq = T(1.5) * (ux * ux + uy * uy + uz * uz);
@@ -80,7 +80,7 @@ struct TRT {
     return T(1) / (magic / (T(1) / omega - T(0.5)) + T(0.5));
   }
 
-  [[gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
     const auto m = density_momentum<D, T>(f);
     const auto [ux, uy, uz] = forced_velocity<Forced>(m, F);
     const T usq = T(1.5) * (ux * ux + uy * uy + uz * uz);
@@ -111,7 +111,7 @@ struct CentralMoment {
   T omega, omega_bulk = T(1);
   std::array<T, 3> F{0, 0, 0};
 
-  [[gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&f)[D::Q]) const {
     central_moment_collide<D, T, Forced>(f, omega, omega_bulk, F);
   }
 };

@@ -9,15 +9,18 @@
 
 namespace leap::lbm {
 
+template <class F, int... I>
+[[gnu::always_inline]] inline void static_for_impl(F& f, std::integer_sequence<int, I...>) {
+  (f(std::integral_constant<int, I>{}), ...);
+}
+
 template <int N, class F>
-inline __attribute__((always_inline)) void static_for(F&& f) {
-  [&]<int... I>(std::integer_sequence<int, I...>) {
-    (f(std::integral_constant<int, I>{}), ...);
-  }(std::make_integer_sequence<int, N>{});
+[[gnu::always_inline]] inline void static_for(F&& f) {
+  static_for_impl(f, std::make_integer_sequence<int, N>{});
 }
 
 template <int C, class T>
-inline T times(T x) {
+[[gnu::always_inline]] inline T times(T x) {
   if constexpr (C == 1) return x;
   else if constexpr (C == -1) return -x;
   else return T(C) * x;
@@ -25,7 +28,7 @@ inline T times(T x) {
 
 // c_i . (x, y, z) with only the non-zero components of c_i.
 template <class D, int I, class T>
-inline T cdot(T x, T y, T z) {
+[[gnu::always_inline]] inline T cdot(T x, T y, T z) {
   constexpr int a = D::c[I][0], b = D::c[I][1], d = D::c[I][2];
   if constexpr (a == 0 && b == 0 && d == 0) return T(0);
   else if constexpr (a == 0 && b == 0) return times<d>(z);
@@ -39,7 +42,7 @@ inline T cdot(T x, T y, T z) {
 
 // acc += C * x, skipped at compile time when C == 0.
 template <int C, class T>
-inline void accumulate(T& acc, T x) {
+[[gnu::always_inline]] inline void accumulate(T& acc, T x) {
   if constexpr (C != 0) acc += times<C>(x);
 }
 

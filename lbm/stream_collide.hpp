@@ -12,10 +12,13 @@
 
 namespace leap::lbm {
 
+// Below this many cells (or links) a loop runs on one thread: fork/join costs more than it saves.
+inline constexpr std::ptrdiff_t kParallelMinimum = 4096;
+
 template <class T>
 inline void apply_links(T* a, const std::vector<Link>& links) {
   const std::ptrdiff_t n = std::ptrdiff_t(links.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (std::ptrdiff_t k = 0; k < n; ++k) a[links[k].target] = a[links[k].source] + T(links[k].add);
 }
 
@@ -39,7 +42,8 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
     }
   }
   const int nx = b.nx, ny = b.ny, nz = b.nz;
-#pragma omp parallel
+  const bool parallel = std::ptrdiff_t(b.interior_cells()) > kParallelMinimum;
+#pragma omp parallel if (parallel)
   {
     // Thread-local copies indexed by constants only, so they live in registers.
     const std::array<T*, D::Q> r = rd, w = wr;

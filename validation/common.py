@@ -75,11 +75,16 @@ def read_summary(out_dir):
         return json.load(f)
 
 
+def read_csv_table(path):
+    """A CSV file with '#' comment lines and one header row, as a dict of numpy arrays."""
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
 def read_series(out_dir):
     """series.csv as a dict of numpy arrays keyed by column name."""
-    with open(os.path.join(out_dir, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    return read_csv_table(os.path.join(out_dir, "series.csv"))
 
 
 def snapshot_files(out_dir):
@@ -139,6 +144,7 @@ class Results:
 
     def plot(self, fig, filename):
         path = os.path.join(self.report_dir, filename)
+        fig.tight_layout()
         fig.savefig(path, dpi=110, bbox_inches="tight")
         self.plots.append(filename)
         print("  plot: %s" % path)

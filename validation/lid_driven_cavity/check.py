@@ -21,7 +21,9 @@ U_LID = 0.01        # m/s (case.toml, y_max moving_wall)
 L = 0.1             # m (case.toml)
 TOL = 0.03          # issue tolerance: max |u - u_Ghia| / U_lid at 128 x 128
 TOL_QUICK = 0.06    # looser tolerance for the coarse quick run (64 x 64 cells)
-TOL_STEADY = 1e-3   # chosen here: |KE(end) - KE(90 % of run)| / KE(end), steady-state criterion
+# steady state: |KE(end) - KE(90 % of run)| / KE(end) < 1 %. Not an issue tolerance: velocities scale as
+# sqrt(KE), so a 1 % KE drift moves them by about 0.5 % of U_lid, a sixth of the 0.03 figure tolerance.
+TOL_STEADY = 1e-2
 SOURCE = "Ghia, Ghia & Shin (1982) J. Comput. Phys. 48, 387, Tables I-II, Re = 1000"
 
 
@@ -54,7 +56,7 @@ def main():
     v_y = centreline(vel[:, :, 1], along=1) / U_LID        # v along x at y = L/2
     ys, us = with_walls(u_x, 0.0, 1.0)                     # u = 0 at y = 0, u = U_lid at the lid
     xs, vs = with_walls(v_y, 0.0, 0.0)
-    ref = np.genfromtxt(GHIA, delimiter=",", names=True, comments="#")
+    ref = common.read_csv_table(GHIA)
     du = np.interp(ref["y"], ys, us) - ref["u_over_ulid"]
     dv = np.interp(ref["x"], xs, vs) - ref["v_over_ulid"]
     dev = float(max(np.abs(du).max(), np.abs(dv).max()))
@@ -69,7 +71,7 @@ def main():
     change = float(abs(ke[-1] - ke[i90]) / ke[-1])
     print("lid_driven_cavity  kinetic energy change over t = %.0f..%.0f s: %.3e (relative)" % (t[i90], t[-1], change))
     res.require("lid_driven_cavity steady state: KE change over last 10%", change, "< %g" % TOL_STEADY,
-                "criterion chosen for this check", change < TOL_STEADY)
+                "0.5 % velocity drift, a sixth of the Ghia tolerance (this check)", change < TOL_STEADY)
     res.report("lid_driven_cavity run time", float(summary["wall_time_s"]), note="s wall, %.1f MLUPS" % summary["mlups"])
 
     fig, (ax_u, ax_v, ax_k) = common.new_figure(3, width=4.2)
