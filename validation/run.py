@@ -13,6 +13,10 @@ import sys
 import common
 
 
+def cell(text):
+    return str(text).replace("|", "\\|")  # a literal | would end the Markdown table cell
+
+
 def discover():
     return sorted(os.path.basename(os.path.dirname(p)) for p in glob.glob(os.path.join(common.VALIDATION_DIR, "*", "check.py")))
 
@@ -56,8 +60,9 @@ def main():
         for rec in r["records"]:
             value = "%.4g" % rec["value"] if isinstance(rec["value"], float) else str(rec["value"])
             note = " (%s)" % rec["note"] if rec.get("note") else ""
-            lines.append("| %s | %s | %s | %s | %s | %s |" % (r["name"] + (" (quick)" if r["quick"] else ""),
-                         rec["figure"], value + note, rec["tolerance"], rec["source"], rec["status"]))
+            row = (r["name"] + (" (quick)" if r["quick"] else ""), rec["figure"], value + note, rec["tolerance"],
+                   rec["source"], rec["status"])
+            lines.append("| " + " | ".join(cell(c) for c in row) + " |")
     for name in crashed:
         lines.append("| %s | (check crashed or exited non-zero) | - | - | - | FAIL |" % name)
     for r in results:
