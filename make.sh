@@ -6,7 +6,7 @@
 #   ./make.sh test                                 (ctest: unit tests + quick validations, then the
 #                                                   unit tests again under AddressSanitizer/UBSan)
 #   ./make.sh validate [NAME ...]                  (full validations, writes validation/report/)
-#   ./make.sh bench [leap bench options]
+#   ./make.sh bench [leap bench options]          (built with -march=native in build-native/)
 # Environment: LEAP_CMAKE_ARGS (extra cmake arguments, e.g. -DLEAP_NATIVE=ON), LEAP_JOBS.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -60,8 +60,12 @@ case "$cmd" in
     build
     exec /usr/bin/python3 validation/run.py --leap build/leap "$@" ;;
   bench)
-    build
-    exec build/leap bench "$@" ;;
+    # Benchmarks measure this machine: build for its CPU (-march=native) in build-native/.
+    ensure_packages
+    # shellcheck disable=SC2086
+    cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake --build build-native -j "${LEAP_JOBS:-$(nproc)}" --target leap
+    exec build-native/leap bench "$@" ;;
   *)
     echo "usage: ./make.sh {build|run [CASE_DIR] [options]|test|validate [NAME ...]|bench [options]}" >&2
     exit 2 ;;
