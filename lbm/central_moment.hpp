@@ -90,11 +90,13 @@ template <class T>
   fm = T(0.5) * (m2 - m1);
 }
 
+// K[a][b][c] = kappa_abc after collision (the table at the top); c_s^2 = 1/3 on D3Q19 and D3Q27.
 template <class T>
-[[gnu::always_inline]] inline void d3q27_back_transform(const RelaxedCentral<T>& r, T (&out)[3][3][3]) {
-  const T cs2 = T(1) / T(3), cs4 = cs2 * cs2, cs6 = cs4 * cs2;
-  // K[a][b][c]: post-collision central moments.
-  T K[3][3][3] = {};
+[[gnu::always_inline]] inline void post_collision_central_moments(const RelaxedCentral<T>& r, T (&K)[3][3][3]) {
+  const T cs2 = T(1) / T(3);
+  for (auto& plane : K)
+    for (auto& line : plane)
+      for (T& k : line) k = T(0);
   K[0][0][0] = r.rho;
   K[1][0][0] = r.kx;
   K[0][1][0] = r.ky;
@@ -105,10 +107,14 @@ template <class T>
   K[1][1][0] = r.kxy;
   K[1][0][1] = r.kxz;
   K[0][1][1] = r.kyz;
-  K[2][2][0] = r.rho * cs4;
-  K[2][0][2] = r.rho * cs4;
-  K[0][2][2] = r.rho * cs4;
-  K[2][2][2] = r.rho * cs6;
+  K[2][2][0] = K[2][0][2] = K[0][2][2] = r.rho * cs2 * cs2;
+  K[2][2][2] = r.rho * cs2 * cs2 * cs2;
+}
+
+template <class T>
+[[gnu::always_inline]] inline void d3q27_back_transform(const RelaxedCentral<T>& r, T (&out)[3][3][3]) {
+  T K[3][3][3];
+  post_collision_central_moments(r, K);
   T G[3][3][3], H[3][3][3];
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b)
@@ -195,20 +201,9 @@ constexpr bool central_moment_nonzero(int a, int b, int c) {
 
 template <class D, class T>
 [[gnu::always_inline]] inline void generic_back_transform(const RelaxedCentral<T>& r, T (&f)[D::Q]) {
-  const T cs2 = T(D::cs2);
-  T K[3][3][3] = {};
-  K[0][0][0] = r.rho;
-  K[1][0][0] = r.kx;
-  K[0][1][0] = r.ky;
-  K[0][0][1] = r.kz;
-  K[2][0][0] = r.kxx;
-  K[0][2][0] = r.kyy;
-  K[0][0][2] = r.kzz;
-  K[1][1][0] = r.kxy;
-  K[1][0][1] = r.kxz;
-  K[0][1][1] = r.kyz;
-  K[2][2][0] = K[2][0][2] = K[0][2][2] = r.rho * cs2 * cs2;
-  K[2][2][2] = r.rho * cs2 * cs2 * cs2;
+  static_assert(D::cs2 == 1.0 / 3.0, "post_collision_central_moments assumes c_s^2 = 1/3");
+  T K[3][3][3];
+  post_collision_central_moments(r, K);
   const T up[3][3] = {{T(1), r.ux, r.ux * r.ux}, {T(1), r.uy, r.uy * r.uy}, {T(1), r.uz, r.uz * r.uz}};
   constexpr int binom[3][3] = {{1, 0, 0}, {1, 1, 0}, {1, 2, 1}};
   constexpr auto& E = CentralMomentBasis<D>::e;
