@@ -51,9 +51,13 @@ class SinglePhaseImpl final : public SinglePhase {
   void macroscopic(FlowField& out) const override {
     const Block& b = pop_.block();
     out.resize(b.nx, b.ny, b.nz);
-    // After an even step slot opp(i) holds the post-collision f_i: its momentum is j + F.
-    const bool post = pop_.odd_next();
-    const double sgn = post ? -1.0 : 1.0, half = post ? -0.5 : 0.5;
+    // After an even step the populations have collided but not streamed: gather the incoming
+    // f_i = slot opp(i) of x - c_i (ghost slots filled by the pre-odd links, which the next odd
+    // step applies again unchanged), so that the fields are those of the current time level.
+    const bool gather = pop_.odd_next();
+    if (gather) apply_links(pop_.data(), links_.pre_odd);
+    std::ptrdiff_t off[D::Q];
+    for (int i = 0; i < D::Q; ++i) off[i] = gather ? -b.offset(D::c[i]) : 0;
     const auto& F = config_.force;
 #pragma omp parallel for collapse(2) schedule(static)
     for (int z = 0; z < b.nz; ++z)
@@ -62,15 +66,15 @@ class SinglePhaseImpl final : public SinglePhase {
           const std::size_t n = b.index(x, y, z), k = out.index(x, y, z);
           double drho = 0, j[3] = {0, 0, 0};
           for (int i = 0; i < D::Q; ++i) {
-            const double f = double(pop_.at(i, n));
+            const double f = double(pop_.at(gather ? D::opp[i] : i, std::size_t(std::ptrdiff_t(n) + off[i])));
             drho += f;
             for (int a = 0; a < 3; ++a) j[a] += D::c[i][a] * f;
           }
           const double rho = 1 + drho;
           out.rho[k] = rho;
-          out.ux[k] = (sgn * j[0] + half * F[0]) / rho;
-          out.uy[k] = (sgn * j[1] + half * F[1]) / rho;
-          out.uz[k] = (sgn * j[2] + half * F[2]) / rho;
+          out.ux[k] = (j[0] + 0.5 * F[0]) / rho;
+          out.uy[k] = (j[1] + 0.5 * F[1]) / rho;
+          out.uz[k] = (j[2] + 0.5 * F[2]) / rho;
         }
   }
 
@@ -92,7 +96,7 @@ class SinglePhaseImpl final : public SinglePhase {
     collide_stream<D, T>(pop_, links_, op);
   }
 
-  Populations<D, T> pop_;
+  mutable Populations<D, T> pop_;  // mutable: macroscopic() refreshes ghost slots (a boundary cache)
   BoundaryLinks links_;
   bool forced_ = false;
 };

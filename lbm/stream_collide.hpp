@@ -56,7 +56,8 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
         for (std::ptrdiff_t x = row; x < row + nx; ++x) {
           T f[D::Q];
           static_for<D::Q>([&](auto I) { f[I] = r[I][x]; });
-          op(f);
+          if constexpr (requires { op(f, std::size_t(x)); }) op(f, std::size_t(x));  // per-cell data
+          else op(f);
           static_for<D::Q>([&](auto I) { w[I][x] = f[I]; });
         }
       }

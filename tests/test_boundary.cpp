@@ -152,3 +152,25 @@ TEST_P(BoundaryLattice, PeriodicFacesAreTranslationInvariant) {
 
 INSTANTIATE_TEST_SUITE_P(Lattices, BoundaryLattice, ::testing::Values(LatticeKind::d3q19, LatticeKind::d3q27),
                          [](const auto& info) { return lattice_name(info.param); });
+
+// Fields read after an odd step (post-collision layout) belong to the current time level: a
+// decaying shear wave loses amplitude by the same factor every step, odd or even.
+TEST(Macroscopic, OddAndEvenStepsGiveTheCurrentTimeLevel) {
+  const int ny = 32;
+  SinglePhaseConfig c = config(1, ny, 1, LatticeKind::d3q19);
+  std::vector<double> amp;
+  for (int steps = 10; steps <= 13; ++steps) {
+    auto s = make_single_phase(c);
+    FlowField f;
+    f.resize(1, ny, 1);
+    for (int y = 0; y < ny; ++y) f.ux[f.index(0, y, 0)] = 1e-3 * std::sin(2 * std::numbers::pi * (y + 0.5) / ny);
+    s->initialize_equilibrium(f);
+    for (int n = 0; n < steps; ++n) s->step();
+    s->macroscopic(f);
+    double a = 0;
+    for (int y = 0; y < ny; ++y) a += f.ux[f.index(0, y, 0)] * std::sin(2 * std::numbers::pi * (y + 0.5) / ny);
+    amp.push_back(a);
+  }
+  for (std::size_t k = 0; k + 2 < amp.size(); ++k) EXPECT_NEAR(amp[k + 1] / amp[k], amp[k + 2] / amp[k + 1], 1e-6);
+  EXPECT_LT(amp[1], amp[0]);
+}

@@ -1,0 +1,175 @@
+#pragma once
+// Conservative Allen-Cahn phase field, lattice-Boltzmann form (DESIGN 2; Fakhari, Mitchell,
+// Leonardi & Bolster 2017, Phys. Rev. E 96, 053301):
+//   d(phi)/dt + div(phi u) = div[ M ( grad(phi) - 4 phi (1 - phi) / W n ) ],  n = grad(phi)/|grad(phi)|
+//   h_i^eq = phi Gamma_i(u),  F_i = w_i 4 phi (1 - phi) / W (c_i . n),  hbar^eq = h^eq - F/2,
+//   M = c_s^2 (tau_phi - 1/2): the first moment relaxes at omega_phi = 1 / (1/2 + 3 M), all
+//   other moments at 1 (set to hbar^eq).
+// phi = 1 water, 0 air. Streams in place (AA pattern) with the lbm/ kernels; walls are
+// bounce-back for h (no flux) and zero-gradient for phi (neutral wetting, 90 degrees; the
+// contact-angle condition comes with the two-phase coupling). The velocity is an input field on
+// the padded block, owned by the hydrodynamics.
+#include <cmath>
+#include <vector>
+
+#include "lbm/boundary.hpp"
+#include "lbm/descriptors.hpp"
+#include "lbm/populations.hpp"
+#include "lbm/static_for.hpp"
+#include "lbm/stream_collide.hpp"
+
+namespace leap::freesurface {
+
+struct PhaseFieldParams {
+  double mobility = 0.05;  // M, lattice units
+  double width = 4.0;      // W, cells
+};
+
+template <class D, class T>
+class AllenCahn {
+ public:
+  AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
+      : block_(b), faces_(faces), params_(p), h_(b), links_(make_links(b, faces)),
+        phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {}
+
+  const lbm::Block& block() const { return block_; }
+  // phi on the padded block (ghost values are boundary images).
+  const std::vector<double>& phi() const { return phi_; }
+
+  // Sets h to equilibrium for phi (interior, x fastest) at rest.
+  void initialize(const std::vector<double>& phi_interior) {
+    const lbm::Block& b = block_;
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t n = b.index(x, y, z);
+          const double ph = phi_interior[(std::size_t(z) * b.ny + y) * b.nx + x];
+          phi_[n] = ph;
+          for (int i = 0; i < D::Q; ++i) h_.at(i, n) = T(ph * D::w[i]);
+        }
+    fill_ghosts();
+  }
+
+  // One step with the velocity (lattice units) on the padded block, component a at [a * cells + n].
+  void step(const std::vector<double>& velocity) {
+    compute_normals();
+    const double omega = 1.0 / (0.5 + 3.0 * params_.mobility);
+    const Collide op{phi_.data(), normal_.data(), velocity.data(), block_.padded_cells(), omega, 4.0 / params_.width};
+    lbm::collide_stream<D, T>(h_, links_, op);
+    update_phi();
+  }
+
+  // sum of phi over the interior: conserved to round-off in closed and periodic boxes.
+  double total() const {
+    double s = 0;
+    const lbm::Block& b = block_;
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) s += phi_[b.index(x, y, z)];
+    return s;
+  }
+
+ private:
+  struct Collide {
+    const double *phi, *normal, *u;
+    std::size_t cells;
+    double omega, four_over_w;
+    [[gnu::always_inline]] inline void operator()(T (&h)[D::Q], std::size_t n) const {
+      const double ph = phi[n];
+      const double ux = u[n], uy = u[cells + n], uz = u[2 * cells + n];
+      const double nx = normal[n], ny = normal[cells + n], nz = normal[2 * cells + n];
+      const double src = four_over_w * ph * (1.0 - ph);
+      const double usq = 1.5 * (ux * ux + uy * uy + uz * uz);
+      double heq[D::Q], F[D::Q], jx = 0, jy = 0, jz = 0;
+      lbm::static_for<D::Q>([&](auto I) {
+        constexpr int i = I;
+        const double cu = lbm::cdot<D, i>(ux, uy, uz);
+        F[i] = D::w[i] * src * lbm::cdot<D, i>(nx, ny, nz);
+        heq[i] = ph * D::w[i] * (1.0 + 3.0 * cu + 4.5 * cu * cu - usq) - 0.5 * F[i];
+        const double neq = double(h[i]) - heq[i];
+        lbm::accumulate<D::c[i][0]>(jx, neq);
+        lbm::accumulate<D::c[i][1]>(jy, neq);
+        lbm::accumulate<D::c[i][2]>(jz, neq);
+      });
+      const double keep = (1.0 - omega) / D::cs2;
+      lbm::static_for<D::Q>([&](auto I) {
+        constexpr int i = I;
+        h[i] = T(heq[i] + keep * D::w[i] * lbm::cdot<D, i>(jx, jy, jz) + F[i]);
+      });
+    }
+  };
+
+  static lbm::BoundaryLinks make_links(const lbm::Block& b, lbm::Faces faces) {
+    for (auto& f : faces) f.velocity = {0, 0, 0};  // no flux of phi through any wall
+    return lbm::make_boundary_links<D>(b, faces);
+  }
+
+  void update_phi() {
+    const lbm::Block& b = block_;
+    // After an even step gather the incoming h_i from slot opp(i) of x - c_i (see
+    // lbm/single_phase_impl.hpp, macroscopic()).
+    const bool gather = h_.odd_next();
+    if (gather) lbm::apply_links(h_.data(), links_.pre_odd);
+    std::ptrdiff_t off[D::Q];
+    for (int i = 0; i < D::Q; ++i) off[i] = gather ? -b.offset(D::c[i]) : 0;
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t n = b.index(x, y, z);
+          double s = 0;
+          for (int i = 0; i < D::Q; ++i) s += double(h_.at(gather ? D::opp[i] : i, std::size_t(std::ptrdiff_t(n) + off[i])));
+          phi_[n] = s;
+        }
+    fill_ghosts();
+  }
+
+  // Ghost phi: periodic image, or the adjacent interior cell (zero normal gradient).
+  void fill_ghosts() {
+    const lbm::Block& b = block_;
+    const int n[3] = {b.nx, b.ny, b.nz};
+    for (int z = -1; z <= b.nz; ++z)
+      for (int y = -1; y <= b.ny; ++y)
+        for (int x = -1; x <= b.nx; ++x) {
+          int p[3] = {x, y, z};
+          bool ghost = false;
+          for (int a = 0; a < 3; ++a) {
+            if (p[a] >= 0 && p[a] < n[a]) continue;
+            ghost = true;
+            const bool periodic = faces_[2 * a + (p[a] < 0 ? 0 : 1)].type == lbm::FaceType::periodic;
+            p[a] = periodic ? (p[a] + n[a]) % n[a] : (p[a] < 0 ? 0 : n[a] - 1);
+          }
+          if (ghost) phi_[b.index(x, y, z)] = phi_[b.index(p[0], p[1], p[2])];
+        }
+  }
+
+  // n = grad(phi)/|grad(phi)| with the isotropic D3Q27 stencil grad = 3 sum w_i c_i phi(x + c_i).
+  void compute_normals() {
+    using S = lbm::D3Q27;
+    const lbm::Block& b = block_;
+    const std::size_t cells = b.padded_cells();
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t c = b.index(x, y, z);
+          double g[3] = {0, 0, 0};
+          for (int i = 1; i < S::Q; ++i) {
+            const double v = phi_[std::size_t(std::ptrdiff_t(c) + b.offset(S::c[i]))];
+            for (int a = 0; a < 3; ++a) g[a] += 3.0 * S::w[i] * S::c[i][a] * v;
+          }
+          const double mag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+          const double inv = mag > 1e-8 ? 1.0 / mag : 0.0;  // DESIGN 2: guard |grad phi| < 1e-8
+          for (int a = 0; a < 3; ++a) normal_[a * cells + c] = g[a] * inv;
+        }
+  }
+
+  lbm::Block block_;
+  lbm::Faces faces_;
+  PhaseFieldParams params_;
+  lbm::Populations<D, T> h_;
+  lbm::BoundaryLinks links_;
+  std::vector<double> phi_, normal_;
+};
+
+}  // namespace leap::freesurface
