@@ -102,8 +102,10 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   auto ulat = t.number("lattice_velocity", 0, 0.5, true);
   const int given = int(bool(dt)) + int(bool(tau)) + int(bool(ulat));
   if (given != 1)
-    t.fail(given ? "dt" : "end_time", "give exactly one of dt (s), tau, or lattice_velocity (for the peak speed)");
-  c.time_line = t.line_of(dt ? "dt" : tau ? "tau" : "lattice_velocity");
+    t.fail(given == 0 ? "end_time" : ulat ? "lattice_velocity" : "tau",
+           "give exactly one of dt (s), tau, or lattice_velocity (for the peak speed)");
+  c.time_key = dt ? "dt" : tau ? "tau" : "lattice_velocity";
+  c.time_origin = t.origin(c.time_key);
   if (dt) { c.dt_rule = TimeStepRule::dt; c.dt_value = *dt; }
   if (tau) { c.dt_rule = TimeStepRule::tau; c.dt_value = *tau; }
   if (ulat) { c.dt_rule = TimeStepRule::lattice_velocity; c.dt_value = *ulat; }
@@ -154,7 +156,12 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   c.output_dir = case_dir / o.string("directory").value_or("output");
   c.fields_every = o.number("fields_every", 0.0, 0, kHuge, false, "s");
   c.series_every = o.number("series_every", 0.0, 0, kHuge, false, "s");
-  if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure"})) c.fields = *fl2;
+  if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure"})) {
+    for (std::size_t i = 0; i < fl2->size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if ((*fl2)[i] == (*fl2)[j]) o.fail("fields", "\"" + (*fl2)[i] + "\" is listed twice");
+    c.fields = *fl2;
+  }
 
   Section& g = r.section("guard");
   c.max_lattice_velocity = g.number("max_lattice_velocity", 0.35, 0, 0.57735, true);

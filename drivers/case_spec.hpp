@@ -39,7 +39,7 @@ struct CaseSpec {
   double dt_value = 0;                            // s, tau or lattice velocity per rule
   double peak_speed = 0;                          // m/s, expected peak flow speed
   double end_time = 0;                            // s
-  int time_line = 0;                              // line of the key that fixes dt (messages)
+  std::string time_key, time_origin;              // the key that fixes dt and where it was set
   // [lattice]
   lbm::LatticeKind lattice = lbm::LatticeKind::d3q19;
   lbm::CollisionKind collision = lbm::CollisionKind::central_moment;

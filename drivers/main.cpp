@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
   r->add_option("case_dir", run_dir, "case directory")->required();
   r->add_option("--output,-o", out_dir, "output directory (default: [output] directory in the case)");
   r->add_option("--set", run.overrides, "override a case key: section.key=value (TOML value)");
-  auto* steps = r->add_option("--steps", run.steps, "stop after N time steps");
-  auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)");
+  auto* steps = r->add_option("--steps", run.steps, "stop after N time steps")->check(CLI::PositiveNumber);
+  auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)")->check(CLI::PositiveNumber);
   steps->excludes(until);
 
   std::string check_dir;

@@ -33,6 +33,20 @@ void write_attribute(hid_t obj, const char* name, double v) {
   H5Sclose(space);
 }
 
+std::string xml_escape(const std::string& s) {
+  std::string o;
+  for (char ch : s) {
+    switch (ch) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += ch;
+    }
+  }
+  return o;
+}
+
 }  // namespace
 
 FieldWriter::FieldWriter(std::filesystem::path out_dir, const CaseSpec& c, const Units& u)
@@ -78,7 +92,7 @@ void FieldWriter::write_xdmf() const {
   const auto& c = case_;
   const int nx = c.cells[0], ny = c.cells[1], nz = c.cells[2];
   std::string s = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n";
-  s += "  <Grid Name=\"" + c.name + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  s += "  <Grid Name=\"" + xml_escape(c.name) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const Snapshot& sn : snapshots_) {
     s += fmt::format("   <Grid Name=\"step_{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", sn.step, sn.time);
     // 3DCoRectMesh lists node counts and origin/spacing in z, y, x order.

@@ -91,8 +91,13 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   long total = std::max(1L, long(std::ceil(c.end_time / u.dt - 1e-9)));
   if (opt.until) total = std::max(1L, long(std::ceil(*opt.until / u.dt - 1e-9)));
   if (opt.steps) total = *opt.steps;
-  const long series_steps = c.series_every > 0 ? std::max(1L, std::lround(c.series_every / u.dt)) : std::max(1L, total / 1000);
-  const long field_steps = c.fields_every > 0 ? std::max(1L, std::lround(c.fields_every / u.dt)) : 0;
+  // An output is due at the first step at or past each multiple of its interval (no drift).
+  const double series_every = c.series_every > 0 ? c.series_every : std::max(1L, total / 1000) * u.dt;
+  auto due = [&](long n, double every) {
+    if (every <= 0) return false;
+    const double eps = 1e-9;
+    return std::floor(n * u.dt / every + eps) > std::floor((n - 1) * u.dt / every + eps);
+  };
 
   auto solver = lbm::make_single_phase(solver_config(c, conv));
   lbm::FlowField field = initial_field(c, u);
@@ -118,8 +123,8 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     solver->step();
     stepping += std::chrono::duration<double>(Clock::now() - t0).count();
     ++n;
-    const bool series_due = n % series_steps == 0 || n == total;
-    const bool field_due = (field_steps > 0 && n % field_steps == 0) || n == total;
+    const bool series_due = due(n, series_every) || n == total;
+    const bool field_due = due(n, c.fields_every) || n == total;
     if (series_due || field_due) {
       solver->macroscopic(field);
       last = diagnose(field, u);

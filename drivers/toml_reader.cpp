@@ -40,6 +40,11 @@ void Section::fail(const std::string& key, const std::string& msg) const {
   throw CaseError(case_message(file, line, "[" + name_ + "] " + key, msg));
 }
 
+std::string Section::origin(const std::string& key) const {
+  if (overridden_ && overridden_->count(name_ + "." + key)) return "--set " + name_ + "." + key;
+  return file_ + ":" + std::to_string(line_of(key));
+}
+
 const toml::node* Section::node(const std::string& key) {
   if (!table_) return nullptr;
   const toml::node* n = table_->get(key);
@@ -239,9 +244,13 @@ void CaseReader::check_unused() {
   for (const auto& s : sections_) s.check_unused();
   for (const auto& [k, v] : root_) {
     const std::string key(k.str());
-    if (!used_sections_.count(key))
+    if (!used_sections_.count(key)) {
+      for (const std::string& o : overridden_)
+        if (o.rfind(key + ".", 0) == 0)
+          throw CaseError("--set " + o + " (overriding " + file_ + "): " + key + ": unknown section (see docs/case-format.md)");
       throw CaseError(case_message(file_, int(v.source().begin.line), key,
                                    "unknown section or key (see docs/case-format.md)"));
+    }
   }
 }
 

@@ -32,6 +32,8 @@ class Section {
   bool has(const std::string& key) const;
   int line() const { return line_; }
   int line_of(const std::string& key) const;
+  // "file:line" of the key, or "--set section.key" when an override set it.
+  std::string origin(const std::string& key) const;
   const std::string& name() const { return name_; }
 
   // Range: lo <= v <= hi (or strict when open); nullopt if absent.

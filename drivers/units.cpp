@@ -27,9 +27,8 @@ Conversion derive_conversion(const CaseSpec& c) {
   v.acceleration_lattice = u.acceleration_to_lattice(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
   v.reynolds_cell = v.peak_lattice_velocity / v.nu_lattice;
 
-  const std::string file = c.file.string();
   auto refuse = [&](const std::string& msg) {
-    throw CaseError(case_message(file, c.time_line, "[time]", msg));
+    throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " + msg);
   };
   if (v.peak_lattice_velocity >= c.max_lattice_velocity)
     refuse(fmt::format("unstable parameters: the peak speed {} m/s is {:.4f} in lattice units, above the "

@@ -142,6 +142,10 @@ TEST(CaseFile, SetOverridesAndReportsItsOrigin) {
   EXPECT_NE(e.find("--set domain.dx"), std::string::npos) << e;
   const std::string u = error_of("set_unknown", kValid, {"domain.spacing=1"});
   EXPECT_NE(u.find("[domain] spacing: unknown key"), std::string::npos) << u;
+  const std::string t = error_of("set_unstable", kValid, {"time.lattice_velocity=0.45"});
+  EXPECT_NE(t.find("--set time.lattice_velocity: [time] lattice_velocity: unstable parameters"), std::string::npos) << t;
+  const std::string sec = error_of("set_section", kValid, {"fluids.density=3"});
+  EXPECT_NE(sec.find("--set fluids.density"), std::string::npos) << sec;
 }
 
 TEST(CaseFile, SizeMustBeWholeMultipleOfDx) {
