@@ -17,8 +17,15 @@ int main(int argc, char** argv) {
   r->add_option("case_dir", run_dir, "case directory")->required();
   r->add_option("--output,-o", out_dir, "output directory (default: [output] directory in the case)");
   r->add_option("--set", run.overrides, "override a case key: section.key=value (TOML value)");
-  auto* steps = r->add_option("--steps", run.steps, "stop after N time steps")->check(CLI::PositiveNumber);
-  auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)")->check(CLI::PositiveNumber);
+  const auto positive = [](const std::string& v) -> std::string {
+    try {
+      return std::stod(v) > 0 ? "" : "must be positive, got " + v;
+    } catch (const std::exception&) {
+      return "not a number: " + v;
+    }
+  };
+  auto* steps = r->add_option("--steps", run.steps, "stop after N time steps")->check(positive);
+  auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)")->check(positive);
   steps->excludes(until);
 
   std::string check_dir;
