@@ -106,19 +106,14 @@ class AllenCahn {
 
   void update_phi() {
     const lbm::Block& b = block_;
-    // After an even step gather the incoming h_i from slot opp(i) of x - c_i (see
-    // lbm/single_phase_impl.hpp, macroscopic()).
-    const bool gather = h_.odd_next();
-    if (gather) lbm::apply_links(h_.data(), links_.pre_odd);
-    std::ptrdiff_t off[D::Q];
-    for (int i = 0; i < D::Q; ++i) off[i] = gather ? -b.offset(D::c[i]) : 0;
+    lbm::prepare_incoming(h_, links_);
 #pragma omp parallel for collapse(2) schedule(static)
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t n = b.index(x, y, z);
           double s = 0;
-          for (int i = 0; i < D::Q; ++i) s += double(h_.at(gather ? D::opp[i] : i, std::size_t(std::ptrdiff_t(n) + off[i])));
+          for (int i = 0; i < D::Q; ++i) s += double(lbm::incoming(h_, i, n));
           phi_[n] = s;
         }
     fill_ghosts();

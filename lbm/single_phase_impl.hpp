@@ -51,13 +51,7 @@ class SinglePhaseImpl final : public SinglePhase {
   void macroscopic(FlowField& out) const override {
     const Block& b = pop_.block();
     out.resize(b.nx, b.ny, b.nz);
-    // After an even step the populations have collided but not streamed: gather the incoming
-    // f_i = slot opp(i) of x - c_i (ghost slots filled by the pre-odd links, which the next odd
-    // step applies again unchanged), so that the fields are those of the current time level.
-    const bool gather = pop_.odd_next();
-    if (gather) apply_links(pop_.data(), links_.pre_odd);
-    std::ptrdiff_t off[D::Q];
-    for (int i = 0; i < D::Q; ++i) off[i] = gather ? -b.offset(D::c[i]) : 0;
+    prepare_incoming(pop_, links_);  // fields of the current time level, whatever the parity
     const auto& F = config_.force;
 #pragma omp parallel for collapse(2) schedule(static)
     for (int z = 0; z < b.nz; ++z)
@@ -66,7 +60,7 @@ class SinglePhaseImpl final : public SinglePhase {
           const std::size_t n = b.index(x, y, z), k = out.index(x, y, z);
           double drho = 0, j[3] = {0, 0, 0};
           for (int i = 0; i < D::Q; ++i) {
-            const double f = double(pop_.at(gather ? D::opp[i] : i, std::size_t(std::ptrdiff_t(n) + off[i])));
+            const double f = double(incoming(pop_, i, n));
             drho += f;
             for (int a = 0; a < 3; ++a) j[a] += D::c[i][a] * f;
           }

@@ -22,6 +22,20 @@ inline void apply_links(T* a, const std::vector<Link>& links) {
   for (std::ptrdiff_t k = 0; k < n; ++k) a[links[k].target] = a[links[k].source] + T(links[k].add);
 }
 
+// The population f_i arriving at cell n at the current time level. After an odd step it is in
+// place; after an even step it still sits, post-collision, in slot opp(i) of the upstream cell
+// n - c_i, whose ghost slots prepare_incoming() fills (the next odd step refills them unchanged).
+template <class D, class T>
+inline T incoming(const Populations<D, T>& p, int i, std::size_t n) {
+  if (!p.odd_next()) return p.at(i, n);
+  return p.at(D::opp[i], std::size_t(std::ptrdiff_t(n) - p.block().offset(D::c[i])));
+}
+
+template <class D, class T>
+inline void prepare_incoming(Populations<D, T>& p, const BoundaryLinks& links) {
+  if (p.odd_next()) apply_links(p.data(), links.pre_odd);
+}
+
 template <class D, class T, class Collision>
 void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Collision& collide) {
   const Block& b = pop.block();
