@@ -9,7 +9,9 @@
 // bounce-back for h (no flux) and zero-gradient for phi (neutral wetting, 90 degrees; the
 // contact-angle condition comes with the two-phase coupling). The velocity is an input field on
 // the padded block, owned by the hydrodynamics.
+#include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "lbm/boundary.hpp"
@@ -30,7 +32,9 @@ class AllenCahn {
  public:
   AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
       : block_(b), faces_(faces), params_(p), h_(b), links_(make_links(b, faces)),
-        phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {}
+        ghosts_(make_ghost_map(b, faces)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {
+    for (int i = 0; i < 27; ++i) off27_[std::size_t(i)] = b.offset(lbm::D3Q27::c[i]);
+  }
 
   const lbm::Block& block() const { return block_; }
   // phi on the padded block (ghost values are boundary images).
@@ -113,15 +117,16 @@ class AllenCahn {
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t n = b.index(x, y, z);
           double s = 0;
-          for (int i = 0; i < D::Q; ++i) s += double(lbm::incoming(h_, i, n));
+          lbm::static_for<D::Q>([&](auto I) { s += double(lbm::incoming(h_, I, n)); });
           phi_[n] = s;
         }
     fill_ghosts();
   }
 
-  // Ghost phi: periodic image, or the adjacent interior cell (zero normal gradient).
-  void fill_ghosts() {
-    const lbm::Block& b = block_;
+  // Ghost phi: periodic image, or the adjacent interior cell (zero normal gradient): a list of
+  // (ghost, source) pairs built once.
+  static std::vector<std::pair<std::size_t, std::size_t>> make_ghost_map(const lbm::Block& b, const lbm::Faces& faces) {
+    std::vector<std::pair<std::size_t, std::size_t>> map;
     const int n[3] = {b.nx, b.ny, b.nz};
     for (int z = -1; z <= b.nz; ++z)
       for (int y = -1; y <= b.ny; ++y)
@@ -131,11 +136,19 @@ class AllenCahn {
           for (int a = 0; a < 3; ++a) {
             if (p[a] >= 0 && p[a] < n[a]) continue;
             ghost = true;
-            const bool periodic = faces_[2 * a + (p[a] < 0 ? 0 : 1)].type == lbm::FaceType::periodic;
+            const bool periodic = faces[2 * a + (p[a] < 0 ? 0 : 1)].type == lbm::FaceType::periodic;
             p[a] = periodic ? (p[a] + n[a]) % n[a] : (p[a] < 0 ? 0 : n[a] - 1);
           }
-          if (ghost) phi_[b.index(x, y, z)] = phi_[b.index(p[0], p[1], p[2])];
+          if (ghost) map.emplace_back(b.index(x, y, z), b.index(p[0], p[1], p[2]));
+          if (!ghost && x == 0 && b.nx > 1) x = b.nx - 2;  // skip the interior of the row
         }
+    return map;
+  }
+
+  void fill_ghosts() {
+    const std::ptrdiff_t n = std::ptrdiff_t(ghosts_.size());
+#pragma omp parallel for schedule(static) if (n > lbm::kParallelMinimum)
+    for (std::ptrdiff_t k = 0; k < n; ++k) phi_[ghosts_[std::size_t(k)].first] = phi_[ghosts_[std::size_t(k)].second];
   }
 
   // n = grad(phi)/|grad(phi)| with the isotropic D3Q27 stencil grad = 3 sum w_i c_i phi(x + c_i).
@@ -149,10 +162,13 @@ class AllenCahn {
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t c = b.index(x, y, z);
           double g[3] = {0, 0, 0};
-          for (int i = 1; i < S::Q; ++i) {
-            const double v = phi_[std::size_t(std::ptrdiff_t(c) + b.offset(S::c[i]))];
-            for (int a = 0; a < 3; ++a) g[a] += 3.0 * S::w[i] * S::c[i][a] * v;
-          }
+          lbm::static_for<S::Q>([&](auto I) {
+            constexpr int i = I;
+            const double v = 3.0 * S::w[i] * phi_[std::size_t(std::ptrdiff_t(c) + off27_[i])];
+            lbm::accumulate<S::c[i][0]>(g[0], v);
+            lbm::accumulate<S::c[i][1]>(g[1], v);
+            lbm::accumulate<S::c[i][2]>(g[2], v);
+          });
           const double mag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
           const double inv = mag > 1e-8 ? 1.0 / mag : 0.0;  // DESIGN 2: guard |grad phi| < 1e-8
           for (int a = 0; a < 3; ++a) normal_[a * cells + c] = g[a] * inv;
@@ -164,6 +180,8 @@ class AllenCahn {
   PhaseFieldParams params_;
   lbm::Populations<D, T> h_;
   lbm::BoundaryLinks links_;
+  std::vector<std::pair<std::size_t, std::size_t>> ghosts_;
+  std::array<std::ptrdiff_t, 27> off27_{};
   std::vector<double> phi_, normal_;
 };
 

@@ -6,6 +6,7 @@ add_executable(leap_tests
   test_descriptors.cpp
   test_determinism.cpp
   test_allen_cahn.cpp
+  test_two_phase.cpp
   test_units.cpp)
 target_link_libraries(leap_tests PRIVATE leap_drivers GTest::gtest_main)
 include(GoogleTest)

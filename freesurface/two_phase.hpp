@@ -1,0 +1,183 @@
+#pragma once
+// Water and air: the conservative Allen-Cahn phase field (allen_cahn.hpp) coupled to the
+// velocity-based multiphase hydrodynamics (lbm/velocity_based.hpp). One time step, DESIGN 5:
+//   1. phase field: h collide-stream with u^n -> phi^{n+1} (ghosts filled);
+//   2. hydrodynamics: rho, mu_phi, grad(phi) from phi^{n+1}; forces with two iterations;
+//      g collide-stream; u^{n+1} stored for the next phase-field step.
+// Chemical potential (DESIGN 2): mu_phi = 4 beta phi (phi - 1)(phi - 1/2) - kappa lap(phi),
+// beta = 12 sigma / W, kappa = 3 sigma W / 2; surface-tension force F_s = mu_phi grad(phi).
+// phi is clamped to [0, 1] only where rho, nu and mu_phi are evaluated, never in transport.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "allen_cahn.hpp"
+#include "lbm/velocity_based.hpp"
+
+namespace leap::freesurface {
+
+// How the viscosity varies across the interface. harmonic_mu (1/mu = phi/mu+ + (1-phi)/mu-) keeps
+// the shear stress of a layered flow continuous; linear_nu is the common LBM default; linear_mu
+// interpolates the dynamic viscosity.
+enum class ViscosityInterpolation { linear_nu, linear_mu, harmonic_mu };
+
+struct TwoPhaseParams {
+  double rho_heavy = 1.0, rho_light = 1.0 / 833;  // lattice densities (phi = 1, phi = 0)
+  double nu_heavy = 0.01, nu_light = 0.01;         // lattice kinematic viscosities
+  double sigma = 0.0;                              // lattice surface tension
+  PhaseFieldParams phase;
+  std::array<double, 3> gravity{0, 0, 0};          // lattice acceleration
+  std::array<double, 3> force_density{0, 0, 0};    // lattice uniform force per volume
+  double omega_bulk = 1.0;
+  ViscosityInterpolation viscosity = ViscosityInterpolation::harmonic_mu;
+};
+
+// Interface policy for lbm::VelocityBasedCollision: everything the hydrodynamics needs from phi.
+// In the viscous force grad(rho) = rho grad(ln rho): on the light side of a W = 4 interface rho changes by a factor e
+// per cell, where a central difference of rho itself is 17% off (sinh 1) and the viscous force
+// F_mu, which dominates there at density ratio 833, inherits the error; the difference of ln rho
+// is exact for that exponential tail. Measured on layered Poiseuille flow (833/53, 64 cells,
+// harmonic viscosity): L2 error 19.5% with grad(rho), 3.1% with rho grad(ln rho). The pressure
+// force keeps (rho+ - rho-) grad(phi), the stencil of the surface-tension force, so that a static
+// drop stays balanced.
+struct PhaseFieldInterface {
+  const double* phi;
+  const double* log_rho;
+  std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets on the padded block
+  double rho_h, rho_l, nu_h, nu_l, beta, kappa;
+  ViscosityInterpolation viscosity;
+
+  [[gnu::always_inline]] inline lbm::InterfaceCell operator()(std::size_t n) const {
+    using S = lbm::D3Q27;
+    const double pc = phi[n];
+    double g[3] = {0, 0, 0}, gl[3] = {0, 0, 0}, lap = 0;
+    lbm::static_for<27>([&](auto I) {
+      constexpr int i = I;
+      if constexpr (i > 0) {
+        const double v = phi[std::size_t(std::ptrdiff_t(n) + off[i])];
+        lbm::accumulate<S::c[i][0]>(g[0], 3.0 * S::w[i] * v);
+        lbm::accumulate<S::c[i][1]>(g[1], 3.0 * S::w[i] * v);
+        lbm::accumulate<S::c[i][2]>(g[2], 3.0 * S::w[i] * v);
+        const double lr = log_rho[std::size_t(std::ptrdiff_t(n) + off[i])];
+        lbm::accumulate<S::c[i][0]>(gl[0], 3.0 * S::w[i] * lr);
+        lbm::accumulate<S::c[i][1]>(gl[1], 3.0 * S::w[i] * lr);
+        lbm::accumulate<S::c[i][2]>(gl[2], 3.0 * S::w[i] * lr);
+        lap += 6.0 * S::w[i] * (v - pc);  // isotropic Laplacian, 2 / c_s^2 sum w_i (phi_i - phi)
+      }
+    });
+    const double p = std::min(std::max(pc, 0.0), 1.0);  // branch-free, keeps the loop a SIMD loop
+    const double mu = 4.0 * beta * p * (p - 1.0) * (p - 0.5) - kappa * lap;
+    lbm::InterfaceCell c;
+    c.rho = rho_l + p * (rho_h - rho_l);
+    switch (viscosity) {
+      case ViscosityInterpolation::linear_nu: c.nu = nu_l + p * (nu_h - nu_l); break;
+      case ViscosityInterpolation::linear_mu: c.nu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho; break;
+      case ViscosityInterpolation::harmonic_mu: c.nu = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
+    }
+#pragma GCC unroll 3
+    for (int a = 0; a < 3; ++a) {
+      c.grad_rho[a] = (rho_h - rho_l) * g[a];
+      c.grad_rho_visc[a] = c.rho * gl[a];
+      c.force[a] = mu * g[a];
+    }
+    return c;
+  }
+};
+
+template <class Dh, class Dg, class T>
+class TwoPhase {
+ public:
+  TwoPhase(const lbm::Block& b, const lbm::Faces& faces, const TwoPhaseParams& p)
+      : block_(b), params_(p), phase_(b, faces, p.phase), g_(b),
+        links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
+        log_rho_(b.padded_cells(), 0.0) {}
+
+  const lbm::Block& block() const { return block_; }
+  const AllenCahn<Dh, T>& phase() const { return phase_; }
+  const TwoPhaseParams& params() const { return params_; }
+  const std::vector<double>& velocity() const { return u_; }  // padded, [a * cells + n]
+
+  // phi, u (3 components) and p* on the interior cells, x fastest; g at equilibrium.
+  void initialize(const std::vector<double>& phi, const std::vector<double>& ux, const std::vector<double>& uy,
+                  const std::vector<double>& uz, const std::vector<double>& pstar) {
+    phase_.initialize(phi);
+    const lbm::Block& b = block_;
+    const std::size_t cells = b.padded_cells();
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t k = (std::size_t(z) * b.ny + y) * b.nx + x, n = b.index(x, y, z);
+          const double v[3] = {ux[k], uy[k], uz[k]};
+          const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+          for (int a = 0; a < 3; ++a) u_[a * cells + n] = v[a];
+          for (int i = 0; i < Dg::Q; ++i) {
+            const double cu = Dg::c[i][0] * v[0] + Dg::c[i][1] * v[1] + Dg::c[i][2] * v[2];
+            g_.at(i, n) = T(pstar[k] * Dg::w[i] + Dg::w[i] * (3 * cu + 4.5 * cu * cu - 1.5 * usq));
+          }
+        }
+  }
+
+  void step() {
+    phase_.step(u_);
+    const TwoPhaseParams& p = params_;
+    update_log_density();
+    PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy, p.nu_light,
+                              12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width, p.viscosity};
+    for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
+    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface> op{iface, u_.data(), block_.padded_cells(),
+                                                                     p.gravity, p.force_density, p.omega_bulk};
+    lbm::collide_stream<Dg, T>(g_, links_, op);
+    ++steps_;
+  }
+
+  // p* = sum g at the current time level on the padded block (interior cells set).
+  std::vector<double> pressure_star() {
+    lbm::prepare_incoming(g_, links_);
+    std::vector<double> out(block_.padded_cells(), 0.0);
+    const lbm::Block& b = block_;
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t n = b.index(x, y, z);
+          double s = 0;
+          for (int i = 0; i < Dg::Q; ++i) s += double(lbm::incoming(g_, i, n));
+          out[n] = s;
+        }
+    return out;
+  }
+
+  // Pressure p = p* rho c_s^2 (lattice units) on the padded block.
+  std::vector<double> pressure() {
+    std::vector<double> p = pressure_star();
+    const auto& phi = phase_.phi();
+    for (std::size_t n = 0; n < p.size(); ++n) {
+      const double f = std::clamp(phi[n], 0.0, 1.0);
+      p[n] *= (params_.rho_light + f * (params_.rho_heavy - params_.rho_light)) * Dg::cs2;
+    }
+    return p;
+  }
+
+  long steps_done() const { return steps_; }
+
+ private:
+  // ln rho(phi) on the padded block (ghosts included: phi's ghosts are already boundary images).
+  void update_log_density() {
+    const auto& phi = phase_.phi();
+    const double rl = params_.rho_light, rh = params_.rho_heavy;
+    const std::ptrdiff_t n = std::ptrdiff_t(phi.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k)
+      log_rho_[std::size_t(k)] = std::log(rl + std::min(std::max(phi[std::size_t(k)], 0.0), 1.0) * (rh - rl));
+  }
+
+  lbm::Block block_;
+  TwoPhaseParams params_;
+  AllenCahn<Dh, T> phase_;
+  lbm::Populations<Dg, T> g_;
+  lbm::BoundaryLinks links_;
+  std::vector<double> u_, log_rho_;
+  long steps_ = 0;
+};
+
+}  // namespace leap::freesurface

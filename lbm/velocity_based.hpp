@@ -1,0 +1,83 @@
+#pragma once
+// Velocity-based (pressure-evolution) multiphase hydrodynamics (DESIGN 3; Fakhari, Mitchell,
+// Leonardi & Bolster 2017, Phys. Rev. E 96, 053301, "improved locality"):
+//   g_i^eq = p* w_i + (Gamma_i(u) - w_i),  p* = sum g_i,  u = sum c_i g_i + F / (2 rho),
+//   F = F_interface + F_p + F_mu + rho g,  F_p = -p* c_s^2 grad(rho),
+//   F_mu = -((tau - 1/2)/tau) [sum c_i c_i (g_i - g_i^eq)] . grad(rho)   (local viscous force),
+// u and F_mu depend on each other: two fixed-point iterations from the last step's u.
+// Collision: g - p* w_i is a population of unit density moving with u, so the central-moment
+// operator of central_moment.hpp collides it with the acceleration F / rho and p* w_i is added
+// back; the pressure then obeys d(p*)/dt + div(u) = 0 (artificial compressibility).
+// The interface (density, its gradient, surface-tension force, viscosity per cell) comes from a
+// policy supplied by the owner of the phase field, so lbm/ stays free of phase-field physics.
+#include <array>
+#include <cstddef>
+
+#include "central_moment.hpp"
+#include "descriptors.hpp"
+#include "static_for.hpp"
+
+namespace leap::lbm {
+
+struct InterfaceCell {
+  double rho;           // local density (lattice units)
+  double grad_rho[3];       // in the pressure force, with the same stencil as the interface force
+  double grad_rho_visc[3];  // in the viscous force (may use a stencil suited to steep rho)
+  double force[3];      // interface force density (surface tension), lattice units
+  double nu;            // local kinematic viscosity (lattice units)
+};
+
+template <class D, class T, class Interface>
+struct VelocityBasedCollision {
+  Interface interface;
+  double* u;  // velocity on the padded block, component a at [a * cells + n]; read (last step) and written
+  std::size_t cells;
+  std::array<double, 3> gravity{0, 0, 0};     // acceleration, lattice units (force rho g)
+  std::array<double, 3> force_density{0, 0, 0};  // uniform force per volume (a driving pressure gradient)
+  double omega_bulk = 1.0;
+
+  [[gnu::always_inline]] inline void operator()(T (&g)[D::Q], std::size_t n) const {
+    const InterfaceCell ic = interface(n);
+    double p = 0, j[3] = {0, 0, 0}, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
+    static_for<D::Q>([&](auto I) {
+      constexpr int i = I, cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
+      const double gi = double(g[i]);
+      p += gi;
+      accumulate<cx>(j[0], gi);
+      accumulate<cy>(j[1], gi);
+      accumulate<cz>(j[2], gi);
+      accumulate<cx * cx>(pxx, gi);
+      accumulate<cy * cy>(pyy, gi);
+      accumulate<cz * cz>(pzz, gi);
+      accumulate<cx * cy>(pxy, gi);
+      accumulate<cx * cz>(pxz, gi);
+      accumulate<cy * cz>(pyz, gi);
+    });
+    const double P[3][3] = {{pxx, pxy, pxz}, {pxy, pyy, pyz}, {pxz, pyz, pzz}};
+    const double tau = 0.5 + 3.0 * ic.nu, visc = (tau - 0.5) / tau, cs2 = D::cs2;
+    double v[3] = {u[n], u[cells + n], u[2 * cells + n]};
+    double F[3];
+#pragma GCC unroll 2
+    for (int it = 0; it < 2; ++it) {
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        double fmu = 0;
+#pragma GCC unroll 3
+        for (int b = 0; b < 3; ++b) fmu -= (P[a][b] - (a == b ? p * cs2 : 0.0) - v[a] * v[b]) * ic.grad_rho_visc[b];
+        F[a] = ic.force[a] - p * cs2 * ic.grad_rho[a] + visc * fmu + ic.rho * gravity[a] + force_density[a];
+      }
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) v[a] = j[a] + 0.5 * F[a] / ic.rho;
+    }
+    double f[D::Q];
+    static_for<D::Q>([&](auto I) { f[I] = double(g[I]) - p * D::w[I]; });
+    const std::array<double, 3> acc{F[0] / ic.rho, F[1] / ic.rho, F[2] / ic.rho};
+    central_moment_collide<D, double, true>(f, 1.0 / tau, omega_bulk, acc);
+    static_for<D::Q>([&](auto I) { g[I] = T(f[I] + p * D::w[I]); });
+    u[n] = v[0];
+    u[cells + n] = v[1];
+    u[2 * cells + n] = v[2];
+  }
+};
+
+}  // namespace leap::lbm
