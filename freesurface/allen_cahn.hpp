@@ -78,14 +78,14 @@ class AllenCahn {
     const double *phi, *normal, *u;
     std::size_t cells;
     double omega, four_over_w;
-    [[gnu::always_inline]] inline void operator()(T (&h)[D::Q], std::size_t n) const {
+    [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&h)[D::Q], std::size_t n) const {
       const double ph = phi[n];
       const double ux = u[n], uy = u[cells + n], uz = u[2 * cells + n];
       const double nx = normal[n], ny = normal[cells + n], nz = normal[2 * cells + n];
       const double src = four_over_w * ph * (1.0 - ph);
       const double usq = 1.5 * (ux * ux + uy * uy + uz * uz);
       double heq[D::Q], F[D::Q], jx = 0, jy = 0, jz = 0;
-      lbm::static_for<D::Q>([&](auto I) {
+      lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
         constexpr int i = I;
         const double cu = lbm::cdot<D, i>(ux, uy, uz);
         F[i] = D::w[i] * src * lbm::cdot<D, i>(nx, ny, nz);
@@ -96,7 +96,7 @@ class AllenCahn {
         lbm::accumulate<D::c[i][2]>(jz, neq);
       });
       const double keep = (1.0 - omega) / D::cs2;
-      lbm::static_for<D::Q>([&](auto I) {
+      lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
         constexpr int i = I;
         h[i] = T(heq[i] + keep * D::w[i] * lbm::cdot<D, i>(jx, jy, jz) + F[i]);
       });
@@ -117,7 +117,7 @@ class AllenCahn {
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t n = b.index(x, y, z);
           double s = 0;
-          lbm::static_for<D::Q>([&](auto I) { s += double(lbm::incoming(h_, I, n)); });
+          lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) { s += double(lbm::incoming(h_, I, n)); });
           phi_[n] = s;
         }
     fill_ghosts();
@@ -162,7 +162,7 @@ class AllenCahn {
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t c = b.index(x, y, z);
           double g[3] = {0, 0, 0};
-          lbm::static_for<S::Q>([&](auto I) {
+          lbm::static_for<S::Q>([&](auto I) __attribute__((always_inline)) {
             constexpr int i = I;
             const double v = 3.0 * S::w[i] * phi_[std::size_t(std::ptrdiff_t(c) + off27_[i])];
             lbm::accumulate<S::c[i][0]>(g[0], v);

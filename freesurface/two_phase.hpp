@@ -41,18 +41,18 @@ struct TwoPhaseParams {
 // harmonic viscosity): L2 error 19.5% with grad(rho), 3.1% with rho grad(ln rho). The pressure
 // force keeps (rho+ - rho-) grad(phi), the stencil of the surface-tension force, so that a static
 // drop stays balanced.
+template <ViscosityInterpolation V>
 struct PhaseFieldInterface {
   const double* phi;
   const double* log_rho;
   std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets on the padded block
   double rho_h, rho_l, nu_h, nu_l, beta, kappa;
-  ViscosityInterpolation viscosity;
 
   [[gnu::always_inline]] inline lbm::InterfaceCell operator()(std::size_t n) const {
     using S = lbm::D3Q27;
     const double pc = phi[n];
     double g[3] = {0, 0, 0}, gl[3] = {0, 0, 0}, lap = 0;
-    lbm::static_for<27>([&](auto I) {
+    lbm::static_for<27>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I;
       if constexpr (i > 0) {
         const double v = phi[std::size_t(std::ptrdiff_t(n) + off[i])];
@@ -66,15 +66,13 @@ struct PhaseFieldInterface {
         lap += 6.0 * S::w[i] * (v - pc);  // isotropic Laplacian, 2 / c_s^2 sum w_i (phi_i - phi)
       }
     });
-    const double p = std::min(std::max(pc, 0.0), 1.0);  // branch-free, keeps the loop a SIMD loop
+    const double p = 0.5 * (std::abs(pc) - std::abs(pc - 1.0) + 1.0);  // clamp to [0, 1] without branches (SIMD)
     const double mu = 4.0 * beta * p * (p - 1.0) * (p - 0.5) - kappa * lap;
     lbm::InterfaceCell c;
     c.rho = rho_l + p * (rho_h - rho_l);
-    switch (viscosity) {
-      case ViscosityInterpolation::linear_nu: c.nu = nu_l + p * (nu_h - nu_l); break;
-      case ViscosityInterpolation::linear_mu: c.nu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho; break;
-      case ViscosityInterpolation::harmonic_mu: c.nu = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
-    }
+    if constexpr (V == ViscosityInterpolation::linear_nu) c.nu = nu_l + p * (nu_h - nu_l);
+    else if constexpr (V == ViscosityInterpolation::linear_mu) c.nu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho;
+    else c.nu = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
 #pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) {
       c.grad_rho[a] = (rho_h - rho_l) * g[a];
@@ -120,14 +118,12 @@ class TwoPhase {
 
   void step() {
     phase_.step(u_);
-    const TwoPhaseParams& p = params_;
     update_log_density();
-    PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy, p.nu_light,
-                              12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width, p.viscosity};
-    for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
-    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface> op{iface, u_.data(), block_.padded_cells(),
-                                                                     p.gravity, p.force_density, p.omega_bulk};
-    lbm::collide_stream<Dg, T>(g_, links_, op);
+    switch (params_.viscosity) {
+      case ViscosityInterpolation::linear_nu: hydrodynamics<ViscosityInterpolation::linear_nu>(); break;
+      case ViscosityInterpolation::linear_mu: hydrodynamics<ViscosityInterpolation::linear_mu>(); break;
+      case ViscosityInterpolation::harmonic_mu: hydrodynamics<ViscosityInterpolation::harmonic_mu>(); break;
+    }
     ++steps_;
   }
 
@@ -161,6 +157,17 @@ class TwoPhase {
   long steps_done() const { return steps_; }
 
  private:
+  template <ViscosityInterpolation V>
+  void hydrodynamics() {
+    const TwoPhaseParams& p = params_;
+    PhaseFieldInterface<V> iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
+                                 p.nu_light, 12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width};
+    for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
+    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface<V>> op{iface, u_.data(), block_.padded_cells(),
+                                                                        p.gravity, p.force_density, p.omega_bulk};
+    lbm::collide_stream<Dg, T>(g_, links_, op);
+  }
+
   // ln rho(phi) on the padded block (ghosts included: phi's ghosts are already boundary images).
   void update_log_density() {
     const auto& phi = phase_.phi();

@@ -35,7 +35,7 @@ template <class D, class T, bool Forced>
 [[gnu::always_inline]] inline RelaxedCentral<T> relax_central_moments(const T (&f)[D::Q], T omega, T omega_bulk,
                                                 const std::array<T, 3>& F) {
   T drho = 0, jx = 0, jy = 0, jz = 0, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
-  static_for<D::Q>([&](auto I) {
+  static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
     constexpr int i = I;
     constexpr int cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
     const T fi = f[i];
@@ -209,10 +209,10 @@ template <class D, class T>
   constexpr auto& E = CentralMomentBasis<D>::e;
   // Binomial shift from central to raw moments, m_abc = sum C u^(a-p).. kappa_pqt.
   T m[D::Q];
-  static_for<D::Q>([&](auto Kk) {
+  static_for<D::Q>([&](auto Kk) __attribute__((always_inline)) {
     constexpr int k = Kk, a = E[k][0], b = E[k][1], c = E[k][2];
     T s = 0;
-    static_for<(a + 1) * (b + 1) * (c + 1)>([&](auto J) {
+    static_for<(a + 1) * (b + 1) * (c + 1)>([&](auto J) __attribute__((always_inline)) {
       constexpr int p = J / ((b + 1) * (c + 1)), q = (J / (c + 1)) % (b + 1), t = J % (c + 1);
       if constexpr (central_moment_nonzero(p, q, t)) {
         constexpr int coeff = binom[a][p] * binom[b][q] * binom[c][t];
@@ -222,10 +222,10 @@ template <class D, class T>
     m[k] = s;
   });
   constexpr auto& Minv = kRawMomentInverse<D>;
-  static_for<D::Q>([&](auto Ii) {
+  static_for<D::Q>([&](auto Ii) __attribute__((always_inline)) {
     constexpr int i = Ii;
     T s = -T(D::w[i]);
-    static_for<D::Q>([&](auto Kk) {
+    static_for<D::Q>([&](auto Kk) __attribute__((always_inline)) {
       constexpr int k = Kk;
       if constexpr (Minv[i][k] != 0.0) s += T(Minv[i][k]) * m[k];
     });
@@ -239,7 +239,7 @@ template <class D, class T, bool Forced>
   if constexpr (D::Q == 27) {
     T out[3][3][3];
     d3q27_back_transform(r, out);
-    static_for<27>([&](auto I) {
+    static_for<27>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I;
       f[i] = out[D::c[i][0] + 1][D::c[i][1] + 1][D::c[i][2] + 1] - T(D::w[i]);
     });

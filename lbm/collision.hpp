@@ -20,7 +20,7 @@ struct CellMoments {
 template <class D, class T>
 [[gnu::always_inline]] inline CellMoments<T> density_momentum(const T (&f)[D::Q]) {
   CellMoments<T> m{0, 0, 0, 0, 0};
-  static_for<D::Q>([&](auto I) {
+  static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
     constexpr int i = I;
     m.drho += f[i];
     accumulate<D::c[i][0]>(m.jx, f[i]);
@@ -52,7 +52,7 @@ struct BGK {
     const T usq = T(1.5) * (ux * ux + uy * uy + uz * uz);
     const T uF = ux * F[0] + uy * F[1] + uz * F[2];
     const T cf = T(1) - T(0.5) * omega;
-    static_for<D::Q>([&](auto I) {
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I;
       const T w = T(D::w[i]);
       const T cu = cdot<D, i>(ux, uy, uz);
@@ -87,7 +87,7 @@ struct TRT {
     const T uF = ux * F[0] + uy * F[1] + uz * F[2];
     const T cp = T(1) - T(0.5) * omega, cm = T(1) - T(0.5) * omega_minus;
     T out[D::Q];
-    static_for<D::Q>([&](auto I) {
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I, o = D::opp[i];
       const T w = T(D::w[i]);
       const T cu = cdot<D, i>(ux, uy, uz);
@@ -101,7 +101,7 @@ struct TRT {
       }
       out[i] = fi;
     });
-    static_for<D::Q>([&](auto I) { f[I] = out[I]; });
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = out[I]; });
   }
 };
 

@@ -69,10 +69,10 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
 #pragma omp simd
         for (std::ptrdiff_t x = row; x < row + nx; ++x) {
           T f[D::Q];
-          static_for<D::Q>([&](auto I) { f[I] = r[I][x]; });
+          static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = r[I][x]; });
           if constexpr (requires { op(f, std::size_t(x)); }) op(f, std::size_t(x));  // per-cell data
           else op(f);
-          static_for<D::Q>([&](auto I) { w[I][x] = f[I]; });
+          static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
         }
       }
   }

@@ -36,10 +36,10 @@ struct VelocityBasedCollision {
   std::array<double, 3> force_density{0, 0, 0};  // uniform force per volume (a driving pressure gradient)
   double omega_bulk = 1.0;
 
-  [[gnu::always_inline]] inline void operator()(T (&g)[D::Q], std::size_t n) const {
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&g)[D::Q], std::size_t n) const {
     const InterfaceCell ic = interface(n);
     double p = 0, j[3] = {0, 0, 0}, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
-    static_for<D::Q>([&](auto I) {
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I, cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
       const double gi = double(g[i]);
       p += gi;
@@ -70,10 +70,10 @@ struct VelocityBasedCollision {
       for (int a = 0; a < 3; ++a) v[a] = j[a] + 0.5 * F[a] / ic.rho;
     }
     double f[D::Q];
-    static_for<D::Q>([&](auto I) { f[I] = double(g[I]) - p * D::w[I]; });
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = double(g[I]) - p * D::w[I]; });
     const std::array<double, 3> acc{F[0] / ic.rho, F[1] / ic.rho, F[2] / ic.rho};
     central_moment_collide<D, double, true>(f, 1.0 / tau, omega_bulk, acc);
-    static_for<D::Q>([&](auto I) { g[I] = T(f[I] + p * D::w[I]); });
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = T(f[I] + p * D::w[I]); });
     u[n] = v[0];
     u[cells + n] = v[1];
     u[2 * cells + n] = v[2];
