@@ -3,6 +3,11 @@ add_library(leap_drivers
   bench.cpp
   case_spec.cpp
   diagnostics.cpp
+  model.cpp
+  model_two_phase_d3q19_double.cpp
+  model_two_phase_d3q19_float.cpp
+  model_two_phase_d3q27_double.cpp
+  model_two_phase_d3q27_float.cpp
   output.cpp
   run.cpp
   toml_reader.cpp

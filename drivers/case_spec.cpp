@@ -1,6 +1,7 @@
 #include "case_spec.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "toml_reader.hpp"
 
@@ -47,6 +48,61 @@ FaceSpec read_face(Section& b, const std::string& key) {
   return f;
 }
 
+// A fluid table { density = ..., dynamic_viscosity = ... | kinematic_viscosity = ... }.
+void read_fluid(Section& parent, const std::string& key, double& density, double& nu) {
+  if (!parent.has(key)) parent.fail(key, "missing fluid: { density = kg/m^3, dynamic_viscosity = Pa s }");
+  Section f = parent.table(key);
+  density = f.required_number("density", 0, kHuge, true, "kg/m^3");
+  auto kn = f.number("kinematic_viscosity", 0, kHuge, true, "m^2/s");
+  auto dn = f.number("dynamic_viscosity", 0, kHuge, true, "Pa s");
+  if (bool(kn) == bool(dn)) f.fail("dynamic_viscosity", "give exactly one of dynamic_viscosity (Pa s) or kinematic_viscosity (m^2/s)");
+  nu = kn ? *kn : *dn / density;
+  f.check_unused();
+}
+
+ShapeSpec read_shape(Section& s) {
+  ShapeSpec sh;
+  const std::string type = s.choice("type", {"half_space", "sphere", "box", "cylinder"}, "");
+  if (type.empty()) s.fail("type", "missing: half_space, sphere, box or cylinder");
+  sh.subtract = s.choice("operation", {"union", "difference"}, "union") == "difference";
+  auto need3 = [&](const std::string& k) {
+    auto v = s.vec3(k, "m");
+    if (!v) s.fail(k, "missing required key for a " + type);
+    return *v;
+  };
+  if (type == "half_space") {
+    sh.type = ShapeSpec::Type::half_space;
+    sh.point = need3("point");
+    sh.vector = need3("normal");
+    const double n = std::sqrt(sh.vector[0] * sh.vector[0] + sh.vector[1] * sh.vector[1] + sh.vector[2] * sh.vector[2]);
+    if (!(n > 0)) s.fail("normal", "must not be zero");
+    for (double& x : sh.vector) x /= n;
+    sh.amplitude = s.number("amplitude", 0.0, 0, kHuge, false, "m");
+    sh.wavelength = s.number("wavelength", 1.0, 0, kHuge, true, "m");
+    sh.along = axis_index(s, "along", s.string("along").value_or("x"));
+  } else if (type == "sphere") {
+    sh.type = ShapeSpec::Type::sphere;
+    sh.point = need3("center");
+    sh.radius = s.required_number("radius", 0, kHuge, true, "m");
+  } else if (type == "box") {
+    sh.type = ShapeSpec::Type::box;
+    sh.point = need3("min");
+    sh.vector = need3("max");
+    for (int a = 0; a < 3; ++a)
+      if (!(sh.vector[a] > sh.point[a])) s.fail("max", "each component must exceed min");
+  } else {
+    sh.type = ShapeSpec::Type::cylinder;
+    sh.point = need3("center");
+    sh.vector = need3("axis");
+    const double n = std::sqrt(sh.vector[0] * sh.vector[0] + sh.vector[1] * sh.vector[1] + sh.vector[2] * sh.vector[2]);
+    if (!(n > 0)) s.fail("axis", "must not be zero");
+    for (double& x : sh.vector) x /= n;
+    sh.radius = s.required_number("radius", 0, kHuge, true, "m");
+  }
+  s.check_unused();
+  return sh;
+}
+
 }  // namespace
 
 CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
@@ -78,20 +134,38 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     for (int a = 0; a < 3; ++a) {
       const double n = (*size)[a] / c.dx;
       if (!((*size)[a] > 0) || std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n) || std::round(n) < 1)
-        d.fail("size", "each extent must be a positive whole multiple of dx (" + std::to_string((*size)[a]) +
-                            " m / " + std::to_string(c.dx) + " m = " + std::to_string(n) + ")");
+        d.fail("size", fmt::format("each extent must be a positive whole multiple of dx ({:g} m / {:g} m = {:g})",
+                                   (*size)[a], c.dx, n));
       c.cells[a] = int(std::round(n));
     }
   }
   c.origin = d.vec3("origin", "m").value_or(std::array<double, 3>{0, 0, 0});
 
   Section& fl = r.section("fluid");
-  c.density = fl.number("density", 1000.0, 0, kHuge, true, "kg/m^3");
-  auto nu = fl.number("kinematic_viscosity", 0, kHuge, true, "m^2/s");
-  auto mu = fl.number("dynamic_viscosity", 0, kHuge, true, "Pa s");
-  if (nu && mu) fl.fail("dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
-  if (!nu && !mu) fl.fail("kinematic_viscosity", "missing: give kinematic_viscosity (m^2/s) or dynamic_viscosity (Pa s)");
-  c.kinematic_viscosity = nu ? *nu : *mu / c.density;
+  Section& fls = r.section("fluids");
+  if (fl.present() && fls.present())
+    throw CaseError(case_message(file, fls.line(), "[fluids]", "give [fluid] (one fluid) or [fluids] (water and air), not both"));
+  if (fls.present()) {
+    TwoPhaseSpec tp;
+    read_fluid(fls, "water", tp.heavy_density, tp.heavy_viscosity);
+    read_fluid(fls, "air", tp.light_density, tp.light_viscosity);
+    if (!(tp.light_density < tp.heavy_density)) fls.fail("air", "the air density must be below the water density");
+    tp.surface_tension = fls.required_number("surface_tension", 0, kHuge, false, "N/m");
+    tp.viscosity_interpolation = fls.choice("viscosity_interpolation", {"harmonic_mu", "linear_mu", "linear_nu"}, "harmonic_mu");
+    Section& itf = r.section("interface");
+    tp.width = itf.number("width", 4.0, 2.0, 10.0);
+    tp.mobility = itf.number("mobility", 0.05, 0, 1, true);
+    c.two_phase = tp;
+    c.density = tp.heavy_density;
+    c.kinematic_viscosity = tp.heavy_viscosity;
+  } else {
+    c.density = fl.number("density", 1000.0, 0, kHuge, true, "kg/m^3");
+    auto nu = fl.number("kinematic_viscosity", 0, kHuge, true, "m^2/s");
+    auto mu = fl.number("dynamic_viscosity", 0, kHuge, true, "Pa s");
+    if (nu && mu) fl.fail("dynamic_viscosity", "give either kinematic_viscosity or dynamic_viscosity, not both");
+    if (!nu && !mu) fl.fail("kinematic_viscosity", "missing: give kinematic_viscosity (m^2/s) or dynamic_viscosity (Pa s)");
+    c.kinematic_viscosity = nu ? *nu : *mu / c.density;
+  }
 
   Section& t = r.section("time");
   if (!t.present()) throw CaseError(case_message(file, 0, "[time]", "missing required section"));
@@ -120,9 +194,12 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   c.precision = pr == "double" ? lbm::Precision::float64 : lbm::Precision::float32;
   c.trt_magic = l.number("trt_magic", 3.0 / 16.0, 0, kHuge, true);
   c.bulk_rate = l.number("bulk_rate", 1.0, 0, 2, true);
+  if (c.two_phase && c.collision != lbm::CollisionKind::central_moment)
+    l.fail("collision", "two-phase flow runs with the central-moment operator only");
 
   Section& f = r.section("forcing");
   c.acceleration = f.vec3("acceleration", "m/s^2").value_or(std::array<double, 3>{0, 0, 0});
+  c.pressure_gradient = f.vec3("pressure_gradient", "Pa/m").value_or(std::array<double, 3>{0, 0, 0});
 
   Section& b = r.section("boundary");
   if (!b.present()) throw CaseError(case_message(file, 0, "[boundary]", "missing required section (x_min ... z_max)"));
@@ -140,6 +217,24 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
 
   Section& in = r.section("initial");
   c.initial_velocity = in.vec3("velocity", "m/s").value_or(std::array<double, 3>{0, 0, 0});
+  if (c.two_phase) {
+    Section water = in.table("water");
+    if (!water.present()) in.fail("water", "a two-phase case needs [initial.water] with shapes = [...]");
+    const toml::node* shapes = water.node("shapes");
+    const toml::array* arr = shapes ? shapes->as_array() : nullptr;
+    if (!arr || arr->empty()) water.fail("shapes", "expected a non-empty array of shape tables");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      const toml::table* t = arr->get(k)->as_table();
+      if (!t) water.fail("shapes", "element " + std::to_string(k) + " is not a table");
+      Section s(t, "initial.water.shapes[" + std::to_string(k) + "]", file, int(t->source().begin.line));
+      c.two_phase->shapes.push_back(read_shape(s));
+    }
+    c.two_phase->velocity_heavy = water.vec3("velocity", "m/s").value_or(c.initial_velocity);
+    water.check_unused();
+    Section air = in.table("air");
+    c.two_phase->velocity_light = air.vec3("velocity", "m/s").value_or(c.initial_velocity);
+    air.check_unused();
+  }
   if (in.has("shear_wave")) {
     Section sw = in.table("shear_wave");
     ShearWaveSpec s;
@@ -156,7 +251,10 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   c.output_dir = case_dir / o.string("directory").value_or("output");
   c.fields_every = o.number("fields_every", 0.0, 0, kHuge, false, "s");
   c.series_every = o.number("series_every", 0.0, 0, kHuge, false, "s");
-  if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure"})) {
+  if (c.two_phase) c.fields.push_back("phase");
+  if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure", "phase"})) {
+    for (const auto& f2 : *fl2)
+      if (f2 == "phase" && !c.two_phase) o.fail("fields", "\"phase\" exists only in two-phase cases ([fluids])");
     for (std::size_t i = 0; i < fl2->size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if ((*fl2)[i] == (*fl2)[j]) o.fail("fields", "\"" + (*fl2)[i] + "\" is listed twice");

@@ -24,6 +24,28 @@ struct ShearWaveSpec {
 
 enum class TimeStepRule { dt, tau, lattice_velocity };
 
+// One shape of the initial water region (signed distance > 0 inside). Shapes combine in order:
+// union (max of distances) or, with subtract, difference (min with the negated distance).
+struct ShapeSpec {
+  enum class Type { half_space, sphere, box, cylinder } type = Type::sphere;
+  bool subtract = false;
+  std::array<double, 3> point{0, 0, 0};   // half_space: a point on the plane; sphere/cylinder: centre; box: min corner
+  std::array<double, 3> vector{0, 1, 0};  // half_space: outward normal (water below); cylinder: axis; box: max corner
+  double radius = 0;                      // sphere, cylinder (m)
+  double amplitude = 0, wavelength = 0;   // half_space: surface displacement a cos(2 pi s / lambda) (m)
+  int along = 0;                          // half_space: axis of s
+};
+
+struct TwoPhaseSpec {
+  double heavy_density = 1000, heavy_viscosity = 1e-6;  // kg/m^3, m^2/s (phi = 1, "water")
+  double light_density = 1.2, light_viscosity = 1.5e-5;  // (phi = 0, "air")
+  double surface_tension = 0.0728;                      // N/m
+  std::string viscosity_interpolation = "harmonic_mu";
+  double width = 4.0, mobility = 0.05;                  // interface width (cells), mobility (lattice)
+  std::vector<ShapeSpec> shapes;
+  std::array<double, 3> velocity_heavy{0, 0, 0}, velocity_light{0, 0, 0};  // m/s
+};
+
 struct CaseSpec {
   std::filesystem::path dir, file;
   std::string name, description;
@@ -48,6 +70,9 @@ struct CaseSpec {
   double bulk_rate = 1.0;
   // [forcing]
   std::array<double, 3> acceleration{0, 0, 0};    // m/s^2
+  std::array<double, 3> pressure_gradient{0, 0, 0};  // Pa/m: uniform driving force per volume, -dp/dx
+  // [fluids], [interface], [initial.water]: present for a two-phase case
+  std::optional<TwoPhaseSpec> two_phase;
   // [boundary]
   std::array<FaceSpec, 6> faces{};
   // [initial]
@@ -57,7 +82,7 @@ struct CaseSpec {
   std::filesystem::path output_dir;
   double fields_every = 0;                        // s, 0: first and last only
   double series_every = 0;                        // s, 0: end_time / 1000
-  std::vector<std::string> fields{"density", "velocity", "pressure"};
+  std::vector<std::string> fields{"density", "velocity", "pressure"};  // + "phase" in two-phase cases
   // [guard]
   double max_lattice_velocity = 0.35;
 };

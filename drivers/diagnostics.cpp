@@ -7,10 +7,11 @@ namespace leap::drivers {
 
 Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
   struct Plane {
-    double mass = 0, ke = 0, umax2 = 0, mx = 0, my = 0, mz = 0;
+    double mass = 0, ke = 0, umax2 = 0, mx = 0, my = 0, mz = 0, phase = 0, lo = 1e300, hi = -1e300;
     bool finite = true;
     std::array<int, 3> worst{0, 0, 0}, bad{-1, -1, -1};
   };
+  const bool two_phase = !f.phi.empty();
   std::vector<Plane> planes(std::size_t(f.nz));
 #pragma omp parallel for schedule(static)
   for (int z = 0; z < f.nz; ++z) {
@@ -20,12 +21,16 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
         const std::size_t k = f.index(x, y, z);
         const double r = f.rho[k], a = f.ux[k], b = f.uy[k], c = f.uz[k];
         const double u2 = a * a + b * b + c * c;
-        if (!std::isfinite(r) || !std::isfinite(u2)) {
+        const double ph = two_phase ? f.phi[k] : 0.0;
+        if (!std::isfinite(r) || !std::isfinite(u2) || !std::isfinite(ph)) {
           if (p.finite) p.bad = {x, y, z};
           p.finite = false;
           continue;
         }
         p.mass += r;
+        p.phase += ph;
+        p.lo = std::min(p.lo, ph);
+        p.hi = std::max(p.hi, ph);
         p.ke += 0.5 * r * u2;
         p.mx += a;
         p.my += b;
@@ -38,9 +43,12 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
     planes[std::size_t(z)] = p;
   }
   Diagnostics d;
-  double mass = 0, ke = 0, umax2 = 0, m[3] = {0, 0, 0};
+  double mass = 0, ke = 0, umax2 = 0, m[3] = {0, 0, 0}, phase = 0, lo = 1e300, hi = -1e300;
   for (const Plane& p : planes) {
     mass += p.mass;
+    phase += p.phase;
+    lo = std::min(lo, p.lo);
+    hi = std::max(hi, p.hi);
     ke += p.ke;
     m[0] += p.mx;
     m[1] += p.my;
@@ -56,6 +64,11 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
   }
   const double n = double(f.nx) * double(f.ny) * double(f.nz);
   d.mass = u.mass_to_si(mass);
+  if (two_phase) {
+    d.phase_volume = phase * u.dx * u.dx * u.dx;
+    d.phi_min = lo;
+    d.phi_max = hi;
+  }
   d.kinetic_energy = u.energy_to_si(ke);
   d.max_lattice_velocity = std::sqrt(umax2);
   d.max_speed = u.velocity_to_si(d.max_lattice_velocity);

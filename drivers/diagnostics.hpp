@@ -16,6 +16,8 @@ struct Diagnostics {
   double max_speed = 0;            // m/s
   double max_lattice_velocity = 0;
   std::array<double, 3> mean_velocity{0, 0, 0};  // m/s, volume average
+  double phase_volume = 0;          // m^3 of water, sum phi dx^3 (two-phase)
+  double phi_min = 0, phi_max = 0;  // two-phase
   bool finite = true;
   std::array<int, 3> worst_cell{0, 0, 0};  // cell of max speed, or first non-finite value
 };

@@ -67,8 +67,10 @@ std::filesystem::path FieldWriter::write(long step, double time, const lbm::Flow
       for (std::size_t k = 0; k < n; ++k) buf[k] = units_.density_to_si(f.rho[k]);
       write_dataset(file, "density", buf, dims);
     } else if (name == "pressure") {
-      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.pressure_to_si(f.rho[k]);
+      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.pressure_to_si(f.p[k]);
       write_dataset(file, "pressure", buf, dims);
+    } else if (name == "phase") {
+      write_dataset(file, "phase", f.phi, dims);
     } else if (name == "velocity") {
       std::vector<double> v(3 * n);
       for (std::size_t k = 0; k < n; ++k) {
@@ -121,15 +123,18 @@ void FieldWriter::write_xdmf() const {
   std::filesystem::rename(tmp, xdmf_);
 }
 
-SeriesWriter::SeriesWriter(const std::filesystem::path& file) : out_(file) {
+SeriesWriter::SeriesWriter(const std::filesystem::path& file, bool two_phase) : out_(file), two_phase_(two_phase) {
   out_ << "step,time_s,mass_kg,kinetic_energy_J,max_speed_m_s,max_lattice_velocity,mean_velocity_x_m_s,"
-          "mean_velocity_y_m_s,mean_velocity_z_m_s\n";
+          "mean_velocity_y_m_s,mean_velocity_z_m_s"
+       << (two_phase ? ",water_volume_m3,phi_min,phi_max\n" : "\n");
 }
 
 void SeriesWriter::write(long step, double time, const Diagnostics& d) {
-  out_ << fmt::format("{},{:.10g},{:.15g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", step, time, d.mass,
+  out_ << fmt::format("{},{:.10g},{:.15g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", step, time, d.mass,
                       d.kinetic_energy, d.max_speed, d.max_lattice_velocity, d.mean_velocity[0], d.mean_velocity[1],
                       d.mean_velocity[2]);
+  if (two_phase_) out_ << fmt::format(",{:.15g},{:.10g},{:.10g}", d.phase_volume, d.phi_min, d.phi_max);
+  out_ << "\n";
   out_.flush();
 }
 

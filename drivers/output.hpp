@@ -34,11 +34,12 @@ class FieldWriter {
 
 class SeriesWriter {
  public:
-  explicit SeriesWriter(const std::filesystem::path& file);
+  SeriesWriter(const std::filesystem::path& file, bool two_phase);
   void write(long step, double time, const Diagnostics& d);
 
  private:
   std::ofstream out_;
+  bool two_phase_;
 };
 
 // A log that tees to the terminal.

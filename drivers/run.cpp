@@ -12,6 +12,7 @@
 #include "case_spec.hpp"
 #include "diagnostics.hpp"
 #include "lbm/single_phase.hpp"
+#include "model.hpp"
 #include "output.hpp"
 #include "toml_reader.hpp"
 #include "units.hpp"
@@ -28,45 +29,6 @@ std::string duration(double s) {
   if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
   if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
   return fmt::format("{}s", t);
-}
-
-lbm::SinglePhaseConfig solver_config(const CaseSpec& c, const Conversion& v) {
-  lbm::SinglePhaseConfig s;
-  s.block = {c.cells[0], c.cells[1], c.cells[2]};
-  for (int k = 0; k < 6; ++k) {
-    s.faces[k].type = c.faces[k].type;
-    for (int a = 0; a < 3; ++a) s.faces[k].velocity[a] = v.units.velocity_to_lattice(c.faces[k].velocity[a]);
-  }
-  s.lattice = c.lattice;
-  s.collision = c.collision;
-  s.precision = c.precision;
-  s.omega = v.omega;
-  s.trt_magic = c.trt_magic;
-  s.omega_bulk = c.bulk_rate;
-  // Force density rho a with the lattice reference density 1 (weakly compressible limit).
-  for (int a = 0; a < 3; ++a) s.force[a] = v.units.acceleration_to_lattice(c.acceleration[a]);
-  return s;
-}
-
-lbm::FlowField initial_field(const CaseSpec& c, const Units& u) {
-  lbm::FlowField f;
-  f.resize(c.cells[0], c.cells[1], c.cells[2]);
-  const double u0[3] = {u.velocity_to_lattice(c.initial_velocity[0]), u.velocity_to_lattice(c.initial_velocity[1]),
-                        u.velocity_to_lattice(c.initial_velocity[2])};
-  std::vector<double>* comp[3] = {&f.ux, &f.uy, &f.uz};
-  for (int z = 0; z < f.nz; ++z)
-    for (int y = 0; y < f.ny; ++y)
-      for (int x = 0; x < f.nx; ++x) {
-        const std::size_t k = f.index(x, y, z);
-        for (int a = 0; a < 3; ++a) (*comp[a])[k] = u0[a];
-        if (c.shear_wave) {
-          const auto& s = *c.shear_wave;
-          const int p[3] = {x, y, z};
-          const double phase = 2 * std::numbers::pi * s.modes * (p[s.wave_axis] + 0.5) / c.cells[s.wave_axis];
-          (*comp[s.velocity_axis])[k] += u.velocity_to_lattice(s.amplitude) * std::sin(phase);
-        }
-      }
-  return f;
 }
 
 }  // namespace
@@ -99,13 +61,12 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     return std::floor(n * u.dt / every + eps) > std::floor((n - 1) * u.dt / every + eps);
   };
 
-  auto solver = lbm::make_single_phase(solver_config(c, conv));
-  lbm::FlowField field = initial_field(c, u);
-  solver->initialize_equilibrium(field);
+  auto model = make_model(c, conv);
+  lbm::FlowField field;
 
   FieldWriter fields(out, c, u);
-  SeriesWriter series(out / "series.csv");
-  solver->macroscopic(field);
+  SeriesWriter series(out / "series.csv", bool(c.two_phase));
+  model->fields(field);
   const Diagnostics d0 = diagnose(field, u);
   series.write(0, 0.0, d0);
   fields.write(0, 0.0, field);
@@ -117,26 +78,28 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   double stepping = 0;  // wall seconds spent in solver steps
   std::string status = "completed", message;
   long n = 0;
-  const double cells = double(solver->block().interior_cells());
+  const double cells = double(model->cells());
   while (n < total) {
     const auto t0 = Clock::now();
-    solver->step();
+    model->step();
     stepping += std::chrono::duration<double>(Clock::now() - t0).count();
     ++n;
     const bool series_due = due(n, series_every) || n == total;
     const bool field_due = due(n, c.fields_every) || n == total;
     if (series_due || field_due) {
-      solver->macroscopic(field);
+      model->fields(field);
       last = diagnose(field, u);
       series.write(n, n * u.dt, last);
-      if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity) {
+      const bool phi_bad = c.two_phase && (last.phi_min < -0.05 || last.phi_max > 1.05);  // issue 3 guard
+      if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity || phi_bad) {
         const auto& w = last.worst_cell;
         status = "blow_up";
         message = fmt::format(
             "blow-up at step {} (t = {:.6g} s): {} at cell ({}, {}, {}), position ({:.4g}, {:.4g}, {:.4g}) m", n, n * u.dt,
-            last.finite ? fmt::format("lattice velocity {:.4f} above the guard {}", last.max_lattice_velocity,
-                                      c.max_lattice_velocity)
-                        : std::string("non-finite density or velocity"),
+            !last.finite ? std::string("non-finite density or velocity")
+            : phi_bad    ? fmt::format("phase field out of [-0.05, 1.05]: min {:.4f}, max {:.4f}", last.phi_min, last.phi_max)
+                         : fmt::format("lattice velocity {:.4f} above the guard {}", last.max_lattice_velocity,
+                                       c.max_lattice_velocity),
             w[0], w[1], w[2], c.origin[0] + (w[0] + 0.5) * c.dx, c.origin[1] + (w[1] + 0.5) * c.dx,
             c.origin[2] + (w[2] + 0.5) * c.dx);
         fields.write(n, n * u.dt, field);
@@ -169,6 +132,11 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       .add("kinetic_energy_J", last.kinetic_energy)
       .add("max_speed_m_s", last.max_speed)
       .add("max_lattice_velocity", last.max_lattice_velocity);
+  if (c.two_phase)
+    fin.add("phase_volume_m3", last.phase_volume)
+        .add("phase_mass_drift", d0.phase_volume > 0 ? (last.phase_volume - d0.phase_volume) / d0.phase_volume : 0.0)
+        .add("phi_min", last.phi_min)
+        .add("phi_max", last.phi_max);
   std::string warnings = "[";
   for (std::size_t i = 0; i < conv.warnings.size(); ++i) warnings += (i ? ", " : "") + json_string(conv.warnings[i]);
   warnings += "]";
@@ -182,6 +150,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       .add("mlups", mlups)
       .add("threads", long(omp_get_max_threads()))
       .add_raw("cells", fmt::format("[{}, {}, {}]", c.cells[0], c.cells[1], c.cells[2]))
+      .add("model", model->description())
       .add("lattice", lbm::lattice_name(c.lattice))
       .add("collision", lbm::collision_name(c.collision))
       .add("precision", lbm::precision_name(c.precision))

@@ -26,6 +26,15 @@ Conversion derive_conversion(const CaseSpec& c) {
   const auto& a = c.acceleration;
   v.acceleration_lattice = u.acceleration_to_lattice(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
   v.reynolds_cell = v.peak_lattice_velocity / v.nu_lattice;
+  for (int a = 0; a < 3; ++a)
+    v.force_density_lattice[a] = c.pressure_gradient[a] * u.dt * u.dt / (c.density * c.dx);
+  if (c.two_phase) {
+    const TwoPhaseSpec& tp = *c.two_phase;
+    v.nu_light_lattice = u.viscosity_to_lattice(tp.light_viscosity);
+    v.tau_light = 0.5 + 3.0 * v.nu_light_lattice;
+    v.rho_light_lattice = tp.light_density / tp.heavy_density;
+    v.sigma_lattice = tp.surface_tension * u.dt * u.dt / (tp.heavy_density * c.dx * c.dx * c.dx);
+  }
 
   auto refuse = [&](const std::string& msg) {
     throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " + msg);
@@ -35,6 +44,18 @@ Conversion derive_conversion(const CaseSpec& c) {
                        "guard [guard] max_lattice_velocity = {}; reduce dt (or dx/peak_speed)",
                        c.peak_speed, v.peak_lattice_velocity, c.max_lattice_velocity));
   if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse("unstable parameters: tau must exceed 1/2");
+  if (c.two_phase) {
+    const double M = c.two_phase->mobility, W = c.two_phase->width;
+    // DESIGN 2: the phase field stays bounded while M >= |u|max W / 4.
+    if (M < v.peak_lattice_velocity * W / 4)
+      v.warnings.push_back(fmt::format("[interface] mobility {} is below |u|max W / 4 = {:.4f}: the phase field may lose boundedness",
+                                       M, v.peak_lattice_velocity * W / 4));
+    if (v.tau_light > 3.0)
+      v.warnings.push_back(fmt::format("air tau = {:.3f} > 3: walls lose accuracy in the air; reduce dt", v.tau_light));
+    if (v.peak_lattice_velocity > 0.05 * (1 + 1e-9))
+      v.warnings.push_back(fmt::format("lattice velocity {:.3f} above 0.05, the two-phase stability limit measured in DESIGN 3",
+                                       v.peak_lattice_velocity));
+  }
   if (v.peak_lattice_velocity > 0.1 * (1 + 1e-9))
     v.warnings.push_back(fmt::format("lattice velocity {:.3f} (Mach {:.3f}) above 0.1: compressibility errors grow as Ma^2",
                                      v.peak_lattice_velocity, v.mach));
@@ -66,8 +87,15 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
                    lbm::precision_name(c.precision));
   s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
                    std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);
-  s += fmt::format("fluid       rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",
-                   c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
+  s += fmt::format("{} rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",
+                   c.two_phase ? "water      " : "fluid      ", c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
+  if (c.two_phase) {
+    const TwoPhaseSpec& tp = *c.two_phase;
+    s += fmt::format("air         rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> rho_lat = {:.6g} (ratio {:.1f}), nu_lat = {:.6g}, tau = {:.6f}\n",
+                     tp.light_density, tp.light_viscosity, v.rho_light_lattice, 1 / v.rho_light_lattice, v.nu_light_lattice, v.tau_light);
+    s += fmt::format("interface   sigma = {:.6g} N/m -> sigma_lat = {:.6g}, W = {} cells, M = {}, viscosity {}\n", tp.surface_tension,
+                     v.sigma_lattice, tp.width, tp.mobility, tp.viscosity_interpolation);
+  }
   s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",
                    c.peak_speed, v.peak_lattice_velocity, v.mach, v.reynolds_cell);
   s += fmt::format("forcing     |a| = {:.6g} m/s^2 -> {:.4e} lattice\n", v.acceleration_lattice * u.dx / (u.dt * u.dt),

@@ -16,8 +16,7 @@ struct Units {
   double viscosity_to_lattice(double nu) const { return nu * dt / (dx * dx); }
   double acceleration_to_lattice(double a) const { return a * dt * dt / dx; }
   double density_to_si(double rho) const { return rho * rho0; }
-  // Pressure relative to the reference state, p = c_s^2 (rho - 1) in lattice units.
-  double pressure_to_si(double rho_lat) const { return (rho_lat - 1.0) / 3.0 * rho0 * dx * dx / (dt * dt); }
+  double pressure_to_si(double p_lat) const { return p_lat * rho0 * dx * dx / (dt * dt); }
   double mass_to_si(double m_lat) const { return m_lat * rho0 * dx * dx * dx; }
   double energy_to_si(double e_lat) const { return e_lat * rho0 * dx * dx * dx * dx * dx / (dt * dt); }
 };
@@ -28,6 +27,10 @@ struct Conversion {
   double peak_lattice_velocity = 0, mach = 0;
   double acceleration_lattice = 0;   // |a| dt^2 / dx
   double reynolds_cell = 0;          // u_peak dx / nu
+  // two-phase cases: the air's lattice numbers and the surface tension (water is the reference)
+  double nu_light_lattice = 0, tau_light = 0, rho_light_lattice = 1;
+  double sigma_lattice = 0;          // sigma dt^2 / (rho_water dx^3), DESIGN 6
+  double force_density_lattice[3] = {0, 0, 0};  // pressure gradient G dt^2 / (rho0 dx)
   std::vector<std::string> warnings;
 };
 

@@ -18,6 +18,7 @@ void FlowField::resize(int x, int y, int z) {
   ux.assign(n, 0.0);
   uy.assign(n, 0.0);
   uz.assign(n, 0.0);
+  p.assign(n, 0.0);
 }
 
 std::unique_ptr<SinglePhase> make_single_phase(const SinglePhaseConfig& c) {

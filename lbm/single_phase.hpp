@@ -28,10 +28,11 @@ struct SinglePhaseConfig {
   std::array<double, 3> force{0, 0, 0};  // body-force density, lattice units
 };
 
-// Macroscopic fields on the interior cells, x fastest, lattice units.
+// Macroscopic fields on the interior cells, x fastest, lattice units. p is the pressure relative
+// to the reference state; phi (two-phase models only, else empty) the phase field.
 struct FlowField {
   int nx = 0, ny = 0, nz = 0;
-  std::vector<double> rho, ux, uy, uz;
+  std::vector<double> rho, ux, uy, uz, p, phi;
   void resize(int x, int y, int z);
   std::size_t index(int x, int y, int z) const {
     return (std::size_t(z) * std::size_t(ny) + std::size_t(y)) * std::size_t(nx) + std::size_t(x);

@@ -66,6 +66,7 @@ class SinglePhaseImpl final : public SinglePhase {
           }
           const double rho = 1 + drho;
           out.rho[k] = rho;
+          out.p[k] = (rho - 1.0) * D::cs2;
           out.ux[k] = (j[0] + 0.5 * F[0]) / rho;
           out.uy[k] = (j[1] + 0.5 * F[1]) / rho;
           out.uz[k] = (j[2] + 0.5 * F[2]) / rho;

@@ -81,9 +81,23 @@ TEST(CaseFile, UnknownKeyNamesLineAndKey) {
 }
 
 TEST(CaseFile, UnknownSectionIsAnError) {
-  const std::string e = error_of("section", std::string(kValid) + "[fluids]\ndensity = 3\n");
+  const std::string e = error_of("section", std::string(kValid) + "[fluidz]\ndensity = 3\n");
   EXPECT_NE(e.find("case.toml:19"), std::string::npos) << e;
-  EXPECT_NE(e.find("fluids"), std::string::npos) << e;
+  EXPECT_NE(e.find("fluidz"), std::string::npos) << e;
+}
+
+TEST(CaseFile, TwoPhaseCaseNeedsBothFluidsAndAWaterRegion) {
+  std::string tp = replace(kValid, "[fluid]\nkinematic_viscosity = 1e-6\n",
+                           "[fluids]\nwater = { density = 1000.0, dynamic_viscosity = 1e-3 }\nsurface_tension = 0.07\n");
+  const std::string e = error_of("tp_air", tp);
+  EXPECT_NE(e.find("[fluids] air: missing fluid"), std::string::npos) << e;
+  tp = replace(tp, "surface_tension", "air = { density = 1.2, dynamic_viscosity = 1.8e-5 }\nsurface_tension");
+  const std::string w = error_of("tp_water", tp);
+  EXPECT_NE(w.find("[initial] water"), std::string::npos) << w;
+  const std::string ok = error_of("tp_ok", tp + "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n");
+  EXPECT_EQ(ok, "");
+  const std::string bad = error_of("tp_shape", tp + "[initial.water]\nshapes = [{ type = \"sphere\", centre = [0, 0, 0], radius = 1 }]\n");
+  EXPECT_NE(bad.find("shapes[0]"), std::string::npos) << bad;
 }
 
 TEST(CaseFile, WrongTypeNamesKey) {
@@ -144,8 +158,8 @@ TEST(CaseFile, SetOverridesAndReportsItsOrigin) {
   EXPECT_NE(u.find("[domain] spacing: unknown key"), std::string::npos) << u;
   const std::string t = error_of("set_unstable", kValid, {"time.lattice_velocity=0.45"});
   EXPECT_NE(t.find("--set time.lattice_velocity: [time] lattice_velocity: unstable parameters"), std::string::npos) << t;
-  const std::string sec = error_of("set_section", kValid, {"fluids.density=3"});
-  EXPECT_NE(sec.find("--set fluids.density"), std::string::npos) << sec;
+  const std::string sec = error_of("set_section", kValid, {"fluidz.density=3"});
+  EXPECT_NE(sec.find("--set fluidz.density"), std::string::npos) << sec;
 }
 
 TEST(CaseFile, SizeMustBeWholeMultipleOfDx) {

@@ -40,11 +40,11 @@ TEST(Units, TauRuleIsDiffusiveScaling) {
   EXPECT_NEAR(v.units.dt, 0.1 * 1e-6 / 1e-6, 1e-15);  // (tau - 1/2)/3 dx^2/nu
 }
 
-TEST(Units, ConversionsRoundTripAndPressureIsCs2DeltaRho) {
+TEST(Units, ConversionsRoundTrip) {
   Units u{2e-3, 1e-4, 998.0};
   EXPECT_NEAR(u.velocity_to_si(u.velocity_to_lattice(1.7)), 1.7, 1e-15);
   EXPECT_NEAR(u.acceleration_to_lattice(9.81), 9.81 * 1e-8 / 2e-3, 1e-18);
-  EXPECT_NEAR(u.pressure_to_si(1.003), 0.003 / 3 * 998.0 * 400.0, 1e-9);
+  EXPECT_NEAR(u.pressure_to_si(0.001), 0.001 * 998.0 * 400.0, 1e-9);
 }
 
 TEST(Units, WarnsNearStabilityBounds) {

@@ -32,8 +32,14 @@ def parse_args(description):
     return args
 
 
+class RawToml(str):
+    """A value passed to --set verbatim (already TOML)."""
+
+
 def toml_value(v):
     """A Python value as a TOML literal for --set."""
+    if isinstance(v, RawToml):
+        return str(v)
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, str):

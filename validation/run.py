@@ -18,7 +18,15 @@ def cell(text):
 
 
 def discover():
-    return sorted(os.path.basename(os.path.dirname(p)) for p in glob.glob(os.path.join(common.VALIDATION_DIR, "*", "check.py")))
+    """Every validation/<name>/check.py, except cases marked IN_PROGRESS (run those by name)."""
+    names = []
+    for p in sorted(glob.glob(os.path.join(common.VALIDATION_DIR, "*", "check.py"))):
+        d = os.path.dirname(p)
+        if os.path.exists(os.path.join(d, "IN_PROGRESS")):
+            print("skipping %s: marked IN_PROGRESS (name it to run it)" % os.path.basename(d))
+            continue
+        names.append(os.path.basename(d))
+    return names
 
 
 def main():

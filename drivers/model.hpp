@@ -1,0 +1,34 @@
+#pragma once
+// The physics a case runs, behind one interface for the time loop: the single-phase LBM, or water
+// and air (phase field + velocity-based hydrodynamics). Chosen once from the case file.
+#include <memory>
+#include <string>
+
+#include "case_spec.hpp"
+#include "lbm/single_phase.hpp"
+#include "units.hpp"
+
+namespace leap::drivers {
+
+class Model {
+ public:
+  virtual ~Model() = default;
+  virtual void step() = 0;
+  // Fields at the current time level, lattice units (phi only for two-phase models).
+  virtual void fields(lbm::FlowField& out) = 0;
+  virtual std::size_t cells() const = 0;
+  virtual std::string description() const = 0;
+};
+
+std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v);
+
+// Signed distance (m, positive inside the water) of the initial water region at x.
+double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x);
+
+// The two-phase factory per hydrodynamic lattice and precision (model_two_phase_*.cpp).
+std::unique_ptr<Model> make_two_phase_d3q19_double(const CaseSpec&, const Conversion&);
+std::unique_ptr<Model> make_two_phase_d3q19_float(const CaseSpec&, const Conversion&);
+std::unique_ptr<Model> make_two_phase_d3q27_double(const CaseSpec&, const Conversion&);
+std::unique_ptr<Model> make_two_phase_d3q27_float(const CaseSpec&, const Conversion&);
+
+}  // namespace leap::drivers

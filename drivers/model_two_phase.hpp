@@ -1,0 +1,99 @@
+#pragma once
+// Water and air behind drivers::Model; instantiated per lattice and precision in
+// model_two_phase_<lattice>_<real>.cpp.
+#include <cmath>
+
+#include "freesurface/two_phase.hpp"
+#include "model.hpp"
+
+namespace leap::drivers {
+
+template <class Dg, class T>
+class TwoPhaseModel final : public Model {
+ public:
+  using Solver = freesurface::TwoPhase<lbm::D3Q15, Dg, T>;
+
+  TwoPhaseModel(const CaseSpec& c, const Conversion& v) : solver_(block(c), faces(c, v), params(c, v)) {
+    const TwoPhaseSpec& tp = *c.two_phase;
+    const Units& u = v.units;
+    lbm::FlowField f;
+    f.resize(c.cells[0], c.cells[1], c.cells[2]);
+    std::vector<double> phi(f.rho.size()), pstar(f.rho.size(), 0.0);
+    for (int z = 0; z < f.nz; ++z)
+      for (int y = 0; y < f.ny; ++y)
+        for (int x = 0; x < f.nx; ++x) {
+          const std::size_t k = f.index(x, y, z);
+          const std::array<double, 3> pos{c.origin[0] + (x + 0.5) * c.dx, c.origin[1] + (y + 0.5) * c.dx,
+                                          c.origin[2] + (z + 0.5) * c.dx};
+          // Equilibrium profile phi = 1/2 + 1/2 tanh(2 d / W), d in cells (DESIGN 2).
+          const double ph = 0.5 + 0.5 * std::tanh(2.0 * water_distance(tp, pos) / c.dx / tp.width);
+          phi[k] = ph;
+          f.ux[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[0] + (1 - ph) * tp.velocity_light[0]);
+          f.uy[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[1] + (1 - ph) * tp.velocity_light[1]);
+          f.uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
+        }
+    solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
+  }
+
+  void step() override { solver_.step(); }
+
+  void fields(lbm::FlowField& out) override {
+    const lbm::Block& b = solver_.block();
+    out.resize(b.nx, b.ny, b.nz);
+    out.phi.assign(out.rho.size(), 0.0);
+    const auto& phi = solver_.phase().phi();
+    const auto& u = solver_.velocity();
+    const std::vector<double> p = solver_.pressure();
+    const std::size_t cells = b.padded_cells();
+    const auto& prm = solver_.params();
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t n = b.index(x, y, z), k = out.index(x, y, z);
+          const double ph = phi[n], pc = std::min(std::max(ph, 0.0), 1.0);
+          out.phi[k] = ph;
+          out.rho[k] = prm.rho_light + pc * (prm.rho_heavy - prm.rho_light);
+          out.ux[k] = u[n];
+          out.uy[k] = u[cells + n];
+          out.uz[k] = u[2 * cells + n];
+          out.p[k] = p[n];
+        }
+  }
+
+  std::size_t cells() const override { return solver_.block().interior_cells(); }
+  std::string description() const override { return "two-phase"; }
+
+ private:
+  static lbm::Block block(const CaseSpec& c) { return {c.cells[0], c.cells[1], c.cells[2]}; }
+  static lbm::Faces faces(const CaseSpec& c, const Conversion& v) {
+    lbm::Faces f;
+    for (int k = 0; k < 6; ++k) {
+      f[k].type = c.faces[k].type;
+      for (int a = 0; a < 3; ++a) f[k].velocity[a] = v.units.velocity_to_lattice(c.faces[k].velocity[a]);
+    }
+    return f;
+  }
+  static freesurface::TwoPhaseParams params(const CaseSpec& c, const Conversion& v) {
+    const TwoPhaseSpec& tp = *c.two_phase;
+    freesurface::TwoPhaseParams p;
+    p.rho_heavy = 1.0;
+    p.rho_light = v.rho_light_lattice;
+    p.nu_heavy = v.nu_lattice;
+    p.nu_light = v.nu_light_lattice;
+    p.sigma = v.sigma_lattice;
+    p.phase = {tp.mobility, tp.width};
+    p.omega_bulk = c.bulk_rate;
+    for (int a = 0; a < 3; ++a) {
+      p.gravity[a] = v.units.acceleration_to_lattice(c.acceleration[a]);
+      p.force_density[a] = v.force_density_lattice[a];
+    }
+    p.viscosity = tp.viscosity_interpolation == "linear_nu"   ? freesurface::ViscosityInterpolation::linear_nu
+                  : tp.viscosity_interpolation == "linear_mu" ? freesurface::ViscosityInterpolation::linear_mu
+                                                              : freesurface::ViscosityInterpolation::harmonic_mu;
+    return p;
+  }
+
+  Solver solver_;
+};
+
+}  // namespace leap::drivers
