@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "lbm/single_phase.hpp"
+#include "model.hpp"
 
 #ifndef LEAP_ARCH_FLAGS
 #define LEAP_ARCH_FLAGS "unknown"
@@ -50,6 +51,42 @@ std::string cpu_model() {
   return "unknown";
 }
 
+// A water drop (R = size/4) in air in a periodic box, water/air properties, tau_water = 0.56:
+// the full coupled step (phase field, forces, velocity-based central-moment hydrodynamics).
+std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision) {
+  CaseSpec c;
+  c.name = "bench_two_phase";
+  c.cells = {size, size, size};
+  c.dx = 1e-6;
+  TwoPhaseSpec tp;
+  tp.heavy_density = 1000, tp.heavy_viscosity = 1e-6, tp.light_density = 1.2, tp.light_viscosity = 1.87e-5 / 1.2;
+  tp.surface_tension = 0.0728;
+  ShapeSpec drop;
+  drop.type = ShapeSpec::Type::sphere;
+  drop.point = {size * c.dx / 2, size * c.dx / 2, size * c.dx / 2};
+  drop.radius = size * c.dx / 4;
+  tp.shapes = {drop};
+  c.two_phase = tp;
+  c.density = tp.heavy_density;
+  c.kinematic_viscosity = tp.heavy_viscosity;
+  c.dt_rule = TimeStepRule::tau;
+  c.dt_value = 0.56;
+  c.peak_speed = 1e-3;
+  c.end_time = 1;
+  c.lattice = lattice == "D3Q19" ? lbm::LatticeKind::d3q19 : lbm::LatticeKind::d3q27;
+  c.precision = precision == "float" ? lbm::Precision::float32 : lbm::Precision::float64;
+  return make_model(c, derive_conversion(c));
+}
+
+// Bytes per cell update of the coupled step: h (D3Q15) and g populations read and written once,
+// plus the double fields each pass touches once (phi written and read 3 times, normals written and
+// read, velocity read twice and written once, ln rho written and read): 21 doubles.
+double two_phase_bytes(const std::string& lattice, const std::string& precision) {
+  const int qg = lattice == "D3Q19" ? 19 : 27;
+  const int real = precision == "float" ? 4 : 8;
+  return 2.0 * (15 + qg) * real + 21 * 8;
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -63,7 +100,9 @@ int run_bench(const BenchOptions& o) {
                              "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
   }
   std::vector<std::string> rows;
-  for (int size : o.sizes)
+  const bool single = std::find(o.models.begin(), o.models.end(), "single-phase") != o.models.end();
+  const bool coupled = std::find(o.models.begin(), o.models.end(), "two-phase") != o.models.end();
+  for (int size : single ? o.sizes : std::vector<int>{})
     for (const auto& lat : o.lattices)
       for (const auto& prec : o.precisions)
         for (const auto& col : o.collisions) {
@@ -111,6 +150,42 @@ int run_bench(const BenchOptions& o) {
             }
           }
         }
+  for (int size : coupled ? o.sizes : std::vector<int>{})
+    for (const auto& lat : o.lattices)
+      for (const auto& prec : o.precisions) {
+        auto model = two_phase_box(size, lat, prec);
+        for (int t : o.threads) {
+          omp_set_num_threads(t);
+          model->step();
+          model->step();
+          long steps = 0;
+          const auto t0 = Clock::now();
+          double el = 0;
+          while (el < o.min_time || steps < 4) {
+            model->step();
+            model->step();
+            steps += 2;
+            el = std::chrono::duration<double>(Clock::now() - t0).count();
+          }
+          const double cells = double(size) * size * size;
+          const double mlups = cells * double(steps) / el / 1e6;
+          const double bpc = two_phase_bytes(lat, prec);
+          const double gbs = mlups * 1e6 * bpc / 1e9;
+          const double frac = gbs / stream[t];
+          if (o.json) {
+            rows.push_back(fmt::format(
+                "{{\"model\": \"two-phase\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", \"collision\": \"central_moment\", "
+                "\"threads\": {}, \"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, "
+                "\"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, \"stream_fraction\": {:.4f}, \"steps\": {}, "
+                "\"compiled\": \"{}\"}}",
+                lat, prec, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
+          } else {
+            std::cout << fmt::format("{:>7} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}  (two-phase, D3Q15 phase field)\n",
+                                     lat, prec, size, "two-phase CM", t, mlups, long(bpc), gbs, 100 * frac, steps)
+                      << std::flush;
+          }
+        }
+      }
   if (o.json) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "  " << rows[i] << (i + 1 < rows.size() ? ",\n" : "\n");

@@ -11,6 +11,7 @@ struct BenchOptions {
   std::vector<std::string> precisions{"double", "float"};
   std::vector<std::string> collisions{"bgk", "central_moment"};
   std::vector<int> threads{1, 2};
+  std::vector<std::string> models{"single-phase", "two-phase"};
   double min_time = 1.0;  // s of timed stepping per configuration
   bool json = false;
 };
