@@ -5,7 +5,7 @@
 
 namespace leap::drivers {
 
-Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
+Diagnostics diagnose(const lbm::FlowField& f, const Units& u, const lbm::Faces& faces) {
   struct Plane {
     double mass = 0, ke = 0, umax2 = 0, mx = 0, my = 0, mz = 0, phase = 0, lo = 1e300, hi = -1e300;
     bool finite = true;
@@ -68,6 +68,12 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u) {
     d.phase_volume = phase * u.dx * u.dx * u.dx;
     d.phi_min = lo;
     d.phi_max = hi;
+    const auto itf = freesurface::diagnose_interface(f.nx, f.ny, f.nz, faces, f.phi, f.ux, f.uy, f.uz);
+    for (int a = 0; a < 3; ++a) {
+      d.water_centroid[a] = itf.water.centroid[a] * u.dx;
+      d.water_velocity[a] = u.velocity_to_si(itf.water.mean_velocity[a]);
+    }
+    d.air_components = itf.air_components;
   }
   d.kinetic_energy = u.energy_to_si(ke);
   d.max_lattice_velocity = std::sqrt(umax2);

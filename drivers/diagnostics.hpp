@@ -4,7 +4,9 @@
 // block reductions unchanged under MPI.
 #include <array>
 #include <cstddef>
+#include <vector>
 
+#include "freesurface/interface_diagnostics.hpp"
 #include "lbm/single_phase.hpp"
 #include "units.hpp"
 
@@ -18,10 +20,13 @@ struct Diagnostics {
   std::array<double, 3> mean_velocity{0, 0, 0};  // m/s, volume average
   double phase_volume = 0;          // m^3 of water, sum phi dx^3 (two-phase)
   double phi_min = 0, phi_max = 0;  // two-phase
+  std::array<double, 3> water_centroid{0, 0, 0}, water_velocity{0, 0, 0};  // m, m/s (two-phase)
+  std::vector<freesurface::AirComponent> air_components;                    // two-phase, cell units
   bool finite = true;
   std::array<int, 3> worst_cell{0, 0, 0};  // cell of max speed, or first non-finite value
 };
 
-Diagnostics diagnose(const lbm::FlowField& f, const Units& u);
+// faces: the case's boundary types (periodic faces join air components across the box).
+Diagnostics diagnose(const lbm::FlowField& f, const Units& u, const lbm::Faces& faces);
 
 }  // namespace leap::drivers

@@ -126,14 +126,19 @@ void FieldWriter::write_xdmf() const {
 SeriesWriter::SeriesWriter(const std::filesystem::path& file, bool two_phase) : out_(file), two_phase_(two_phase) {
   out_ << "step,time_s,mass_kg,kinetic_energy_J,max_speed_m_s,max_lattice_velocity,mean_velocity_x_m_s,"
           "mean_velocity_y_m_s,mean_velocity_z_m_s"
-       << (two_phase ? ",water_volume_m3,phi_min,phi_max\n" : "\n");
+       << (two_phase ? ",water_volume_m3,phi_min,phi_max,air_components,water_centroid_x_m,water_centroid_y_m,"
+                       "water_centroid_z_m,water_velocity_x_m_s,water_velocity_y_m_s,water_velocity_z_m_s\n"
+                     : "\n");
 }
 
 void SeriesWriter::write(long step, double time, const Diagnostics& d) {
   out_ << fmt::format("{},{:.10g},{:.15g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", step, time, d.mass,
                       d.kinetic_energy, d.max_speed, d.max_lattice_velocity, d.mean_velocity[0], d.mean_velocity[1],
                       d.mean_velocity[2]);
-  if (two_phase_) out_ << fmt::format(",{:.15g},{:.10g},{:.10g}", d.phase_volume, d.phi_min, d.phi_max);
+  if (two_phase_)
+    out_ << fmt::format(",{:.15g},{:.10g},{:.10g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}", d.phase_volume, d.phi_min,
+                        d.phi_max, d.air_components.size(), d.water_centroid[0], d.water_centroid[1], d.water_centroid[2],
+                        d.water_velocity[0], d.water_velocity[1], d.water_velocity[2]);
   out_ << "\n";
   out_.flush();
 }

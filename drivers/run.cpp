@@ -62,12 +62,19 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   };
 
   auto model = make_model(c, conv);
+  lbm::Faces faces;
+  for (int k = 0; k < 6; ++k) faces[k].type = c.faces[k].type;
+  auto measure = [&](const lbm::FlowField& f) {
+    Diagnostics d = diagnose(f, u, faces);
+    for (int a = 0; a < 3; ++a) d.water_centroid[a] += c.origin[a];
+    return d;
+  };
   lbm::FlowField field;
 
   FieldWriter fields(out, c, u);
   SeriesWriter series(out / "series.csv", bool(c.two_phase));
   model->fields(field);
-  const Diagnostics d0 = diagnose(field, u);
+  const Diagnostics d0 = measure(field);
   series.write(0, 0.0, d0);
   fields.write(0, 0.0, field);
   Diagnostics last = d0;
@@ -88,7 +95,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     const bool field_due = due(n, c.fields_every) || n == total;
     if (series_due || field_due) {
       model->fields(field);
-      last = diagnose(field, u);
+      last = measure(field);
       series.write(n, n * u.dt, last);
       const bool phi_bad = c.two_phase && (last.phi_min < -0.05 || last.phi_max > 1.05);  // issue 3 guard
       if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity || phi_bad) {
@@ -136,7 +143,10 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     fin.add("phase_volume_m3", last.phase_volume)
         .add("phase_mass_drift", d0.phase_volume > 0 ? (last.phase_volume - d0.phase_volume) / d0.phase_volume : 0.0)
         .add("phi_min", last.phi_min)
-        .add("phi_max", last.phi_max);
+        .add("phi_max", last.phi_max)
+        .add("air_components", long(last.air_components.size()))
+        .add_raw("water_centroid_m", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", last.water_centroid[0], last.water_centroid[1],
+                                                 last.water_centroid[2]));
   std::string warnings = "[";
   for (std::size_t i = 0; i < conv.warnings.size(); ++i) warnings += (i ? ", " : "") + json_string(conv.warnings[i]);
   warnings += "]";

@@ -4,6 +4,7 @@ add_executable(leap_tests
   test_case_file.cpp
   test_collision.cpp
   test_descriptors.cpp
+  test_interface_diagnostics.cpp
   test_determinism.cpp
   test_allen_cahn.cpp
   test_two_phase.cpp
