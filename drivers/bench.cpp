@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "lbm/single_phase.hpp"
 #include "model.hpp"
@@ -41,6 +42,24 @@ double stream_triad_gbs(int threads) {
   }
   if (a[n / 2] != 7.0) throw std::logic_error("STREAM triad result is wrong");
   return 24.0 * double(n) / best / 1e9;
+}
+
+// Two warm-up steps, then pairs of steps (an AA-pattern period) until min_time has passed and at
+// least 4 steps were timed. Returns (steps, seconds).
+template <class Step>
+std::pair<long, double> time_steps(Step&& step, double min_time) {
+  step();
+  step();
+  long steps = 0;
+  const auto t0 = Clock::now();
+  double el = 0;
+  while (el < min_time || steps < 4) {
+    step();
+    step();
+    steps += 2;
+    el = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  return {steps, el};
 }
 
 std::string cpu_model() {
@@ -120,17 +139,7 @@ int run_bench(const BenchOptions& o) {
           solver->initialize_equilibrium(init);
           for (int t : o.threads) {
             omp_set_num_threads(t);
-            solver->step();
-            solver->step();
-            long steps = 0;
-            const auto t0 = Clock::now();
-            double el = 0;
-            while (el < o.min_time || steps < 4) {
-              solver->step();
-              solver->step();
-              steps += 2;
-              el = std::chrono::duration<double>(Clock::now() - t0).count();
-            }
+            const auto [steps, el] = time_steps([&] { solver->step(); }, o.min_time);
             const double cells = double(size) * size * size;
             const double mlups = cells * double(steps) / el / 1e6;
             const double bpc = double(solver->bytes_per_cell_update());
@@ -156,17 +165,7 @@ int run_bench(const BenchOptions& o) {
         auto model = two_phase_box(size, lat, prec);
         for (int t : o.threads) {
           omp_set_num_threads(t);
-          model->step();
-          model->step();
-          long steps = 0;
-          const auto t0 = Clock::now();
-          double el = 0;
-          while (el < o.min_time || steps < 4) {
-            model->step();
-            model->step();
-            steps += 2;
-            el = std::chrono::duration<double>(Clock::now() - t0).count();
-          }
+          const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
           const double cells = double(size) * size * size;
           const double mlups = cells * double(steps) / el / 1e6;
           const double bpc = two_phase_bytes(lat, prec);

@@ -60,6 +60,13 @@ void read_fluid(Section& parent, const std::string& key, double& density, double
   f.check_unused();
 }
 
+std::array<double, 3> unit(Section& s, const std::string& key, std::array<double, 3> v) {
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(n > 0)) s.fail(key, "must not be zero");
+  for (double& x : v) x /= n;
+  return v;
+}
+
 ShapeSpec read_shape(Section& s) {
   ShapeSpec sh;
   const std::string type = s.choice("type", {"half_space", "sphere", "box", "cylinder"}, "");
@@ -73,10 +80,7 @@ ShapeSpec read_shape(Section& s) {
   if (type == "half_space") {
     sh.type = ShapeSpec::Type::half_space;
     sh.point = need3("point");
-    sh.vector = need3("normal");
-    const double n = std::sqrt(sh.vector[0] * sh.vector[0] + sh.vector[1] * sh.vector[1] + sh.vector[2] * sh.vector[2]);
-    if (!(n > 0)) s.fail("normal", "must not be zero");
-    for (double& x : sh.vector) x /= n;
+    sh.vector = unit(s, "normal", need3("normal"));
     sh.amplitude = s.number("amplitude", 0.0, 0, kHuge, false, "m");
     sh.wavelength = s.number("wavelength", 1.0, 0, kHuge, true, "m");
     sh.along = axis_index(s, "along", s.string("along").value_or("x"));
@@ -93,10 +97,7 @@ ShapeSpec read_shape(Section& s) {
   } else {
     sh.type = ShapeSpec::Type::cylinder;
     sh.point = need3("center");
-    sh.vector = need3("axis");
-    const double n = std::sqrt(sh.vector[0] * sh.vector[0] + sh.vector[1] * sh.vector[1] + sh.vector[2] * sh.vector[2]);
-    if (!(n > 0)) s.fail("axis", "must not be zero");
-    for (double& x : sh.vector) x /= n;
+    sh.vector = unit(s, "axis", need3("axis"));
     sh.radius = s.required_number("radius", 0, kHuge, true, "m");
   }
   s.check_unused();

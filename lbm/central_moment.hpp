@@ -34,22 +34,10 @@ struct RelaxedCentral {
 template <class D, class T, bool Forced>
 [[gnu::always_inline]] inline RelaxedCentral<T> relax_central_moments(const T (&f)[D::Q], T omega, T omega_bulk,
                                                 const std::array<T, 3>& F) {
-  T drho = 0, jx = 0, jy = 0, jz = 0, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
-  static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
-    constexpr int i = I;
-    constexpr int cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
-    const T fi = f[i];
-    drho += fi;
-    accumulate<cx>(jx, fi);
-    accumulate<cy>(jy, fi);
-    accumulate<cz>(jz, fi);
-    accumulate<cx * cx>(pxx, fi);
-    accumulate<cy * cy>(pyy, fi);
-    accumulate<cz * cz>(pzz, fi);
-    accumulate<cx * cy>(pxy, fi);
-    accumulate<cx * cz>(pxz, fi);
-    accumulate<cy * cz>(pyz, fi);
-  });
+  T drho, j[3], P[6];
+  raw_moments<D>(f, drho, j, P);
+  const T jx = j[0], jy = j[1], jz = j[2];
+  const T pxx = P[0], pyy = P[1], pzz = P[2], pxy = P[3], pxz = P[4], pyz = P[5];
   RelaxedCentral<T> r;
   r.rho = T(1) + drho;
   const T inv = T(1) / r.rho;

@@ -46,4 +46,27 @@ template <int C, class T>
   if constexpr (C != 0) acc += times<C>(x);
 }
 
+// Moments of order 0, 1 and 2 of Q populations, accumulated in A: m0 = sum f, j = sum c f,
+// P = sum c c f as (xx, yy, zz, xy, xz, yz).
+template <class D, class A, class T>
+[[gnu::always_inline]] inline void raw_moments(const T (&f)[D::Q], A& m0, A (&j)[3], A (&P)[6]) {
+  m0 = 0;
+  for (int a = 0; a < 3; ++a) j[a] = 0;
+  for (int a = 0; a < 6; ++a) P[a] = 0;
+  static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
+    constexpr int i = I, cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
+    const A fi = A(f[i]);
+    m0 += fi;
+    accumulate<cx>(j[0], fi);
+    accumulate<cy>(j[1], fi);
+    accumulate<cz>(j[2], fi);
+    accumulate<cx * cx>(P[0], fi);
+    accumulate<cy * cy>(P[1], fi);
+    accumulate<cz * cz>(P[2], fi);
+    accumulate<cx * cy>(P[3], fi);
+    accumulate<cx * cz>(P[4], fi);
+    accumulate<cy * cz>(P[5], fi);
+  });
+}
+
 }  // namespace leap::lbm

@@ -38,22 +38,9 @@ struct VelocityBasedCollision {
 
   [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&g)[D::Q], std::size_t n) const {
     const InterfaceCell ic = interface(n);
-    double p = 0, j[3] = {0, 0, 0}, pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
-    static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
-      constexpr int i = I, cx = D::c[i][0], cy = D::c[i][1], cz = D::c[i][2];
-      const double gi = double(g[i]);
-      p += gi;
-      accumulate<cx>(j[0], gi);
-      accumulate<cy>(j[1], gi);
-      accumulate<cz>(j[2], gi);
-      accumulate<cx * cx>(pxx, gi);
-      accumulate<cy * cy>(pyy, gi);
-      accumulate<cz * cz>(pzz, gi);
-      accumulate<cx * cy>(pxy, gi);
-      accumulate<cx * cz>(pxz, gi);
-      accumulate<cy * cz>(pyz, gi);
-    });
-    const double P[3][3] = {{pxx, pxy, pxz}, {pxy, pyy, pyz}, {pxz, pyz, pzz}};
+    double p, j[3], m2[6];
+    raw_moments<D>(g, p, j, m2);
+    const double P[3][3] = {{m2[0], m2[3], m2[4]}, {m2[3], m2[1], m2[5]}, {m2[4], m2[5], m2[2]}};
     const double tau = 0.5 + 3.0 * ic.nu, visc = (tau - 0.5) / tau, cs2 = D::cs2;
     double v[3] = {u[n], u[cells + n], u[2 * cells + n]};
     double F[3];
