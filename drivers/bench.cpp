@@ -115,10 +115,29 @@ int run_bench(const BenchOptions& o) {
     std::cout << fmt::format("leap bench: {} | compiled with {} | OpenMP max threads {}\n", cpu_model(), LEAP_ARCH_FLAGS,
                              omp_get_num_procs());
     for (auto [t, g] : stream) std::cout << fmt::format("STREAM triad, {} thread(s): {:.1f} GB/s\n", t, g);
-    std::cout << fmt::format("{:>7} {:>6} {:>7} {:>15} {:>7} {:>9} {:>8} {:>10} {:>8} {:>7}\n", "lattice", "real", "size",
-                             "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
+    std::cout << fmt::format("{:>12} {:>11} {:>6} {:>7} {:>15} {:>7} {:>9} {:>8} {:>10} {:>8} {:>7}\n", "model", "lattice", "real",
+                             "size", "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
   }
   std::vector<std::string> rows;
+  // One result row: a JSON object (--json) or a table line.
+  auto emit = [&](const std::string& model, const std::string& lat, const std::string& prec, const std::string& col, int size,
+                  int t, long steps, double el, double bpc) {
+    const double cells = double(size) * size * size;
+    const double mlups = cells * double(steps) / el / 1e6;
+    const double gbs = mlups * 1e6 * bpc / 1e9;
+    const double frac = gbs / stream[t];
+    if (o.json) {
+      rows.push_back(fmt::format(
+          "{{\"model\": \"{}\", \"lattice\": \"{}\", \"precision\": \"{}\", \"collision\": \"{}\", \"threads\": {}, "
+          "\"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, \"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, "
+          "\"stream_fraction\": {:.4f}, \"steps\": {}, \"compiled\": \"{}\"}}",
+          model, lat, prec, col, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
+    } else {
+      std::cout << fmt::format("{:>12} {:>11} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}\n", model, lat,
+                               prec, size, col, t, mlups, long(bpc), gbs, 100 * frac, steps)
+                << std::flush;
+    }
+  };
   const bool single = std::find(o.models.begin(), o.models.end(), "single-phase") != o.models.end();
   const bool coupled = std::find(o.models.begin(), o.models.end(), "two-phase") != o.models.end();
   for (int size : single ? o.sizes : std::vector<int>{})
@@ -140,23 +159,7 @@ int run_bench(const BenchOptions& o) {
           for (int t : o.threads) {
             omp_set_num_threads(t);
             const auto [steps, el] = time_steps([&] { solver->step(); }, o.min_time);
-            const double cells = double(size) * size * size;
-            const double mlups = cells * double(steps) / el / 1e6;
-            const double bpc = double(solver->bytes_per_cell_update());
-            const double gbs = mlups * 1e6 * bpc / 1e9;
-            const double frac = gbs / stream[t];
-            if (o.json) {
-              rows.push_back(fmt::format(
-                  "{{\"model\": \"single-phase\", \"lattice\": \"{}\", \"precision\": \"{}\", \"collision\": \"{}\", "
-                  "\"threads\": {}, \"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, "
-                  "\"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, \"stream_fraction\": {:.4f}, \"steps\": {}, "
-                  "\"compiled\": \"{}\"}}",
-                  lat, prec, col, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
-            } else {
-              std::cout << fmt::format("{:>7} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}\n", lat, prec,
-                                       size, col, t, mlups, long(bpc), gbs, 100 * frac, steps)
-                        << std::flush;
-            }
+            emit("single-phase", lat, prec, col, size, t, steps, el, double(solver->bytes_per_cell_update()));
           }
         }
   for (int size : coupled ? o.sizes : std::vector<int>{})
@@ -166,23 +169,7 @@ int run_bench(const BenchOptions& o) {
         for (int t : o.threads) {
           omp_set_num_threads(t);
           const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
-          const double cells = double(size) * size * size;
-          const double mlups = cells * double(steps) / el / 1e6;
-          const double bpc = two_phase_bytes(lat, prec);
-          const double gbs = mlups * 1e6 * bpc / 1e9;
-          const double frac = gbs / stream[t];
-          if (o.json) {
-            rows.push_back(fmt::format(
-                "{{\"model\": \"two-phase\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", \"collision\": \"central_moment\", "
-                "\"threads\": {}, \"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, "
-                "\"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, \"stream_fraction\": {:.4f}, \"steps\": {}, "
-                "\"compiled\": \"{}\"}}",
-                lat, prec, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
-          } else {
-            std::cout << fmt::format("{:>7} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}  (two-phase, D3Q15 phase field)\n",
-                                     lat, prec, size, "two-phase CM", t, mlups, long(bpc), gbs, 100 * frac, steps)
-                      << std::flush;
-          }
+          emit("two-phase", "D3Q15+" + lat, prec, "central_moment", size, t, steps, el, two_phase_bytes(lat, prec));
         }
       }
   if (o.json) {
