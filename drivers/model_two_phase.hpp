@@ -1,6 +1,7 @@
 #pragma once
 // Water and air behind drivers::Model; instantiated per lattice and precision in
 // model_two_phase_<lattice>_<real>.cpp.
+#include <algorithm>
 #include <cmath>
 
 #include "freesurface/two_phase.hpp"
@@ -32,6 +33,7 @@ class TwoPhaseModel final : public Model {
           f.uy[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[1] + (1 - ph) * tp.velocity_light[1]);
           f.uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
         }
+    hydrostatic_pressure(c, v, phi, pstar);
     solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
   }
 
@@ -64,6 +66,37 @@ class TwoPhaseModel final : public Model {
   std::string description() const override { return "two-phase"; }
 
  private:
+  // Hydrostatic start (issue 3): with gravity along one axis, p = 0 at the face gravity points away
+  // from, and dp = g (rho_j + rho_{j+1}) / 2 per cell going down each column (trapezoidal rule);
+  // p* = p / (rho c_s^2). Columns are independent, so it is exact for layered water and air.
+  static void hydrostatic_pressure(const CaseSpec& c, const Conversion& v, const std::vector<double>& phi,
+                                   std::vector<double>& pstar) {
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
+      if (c.acceleration[a] != 0) axis = axis < 0 ? a : 3;
+    if (axis < 0 || axis == 3) return;  // no gravity, or not along one axis: start from p* = 0
+    const double g = v.units.acceleration_to_lattice(c.acceleration[axis]);
+    const int n[3] = {c.cells[0], c.cells[1], c.cells[2]};
+    const int len = n[axis], step = g < 0 ? -1 : 1, first = g < 0 ? len - 1 : 0;
+    auto rho = [&](std::size_t k) { return v.rho_light_lattice + std::clamp(phi[k], 0.0, 1.0) * (1.0 - v.rho_light_lattice); };
+    const int u0 = (axis + 1) % 3, u1 = (axis + 2) % 3;
+    for (int i = 0; i < n[u0]; ++i)
+      for (int j = 0; j < n[u1]; ++j) {
+        double p = 0, prev_rho = 0;
+        for (int s = 0; s < len; ++s) {
+          int q[3];
+          q[axis] = first + step * s;  // from the top face down, along gravity
+          q[u0] = i;
+          q[u1] = j;
+          const std::size_t k = (std::size_t(q[2]) * n[1] + std::size_t(q[1])) * n[0] + std::size_t(q[0]);
+          const double r = rho(k);
+          p += std::abs(g) * (s == 0 ? 0.5 * r : 0.5 * (r + prev_rho));  // half a cell below the top face
+          prev_rho = r;
+          pstar[k] = p / (r * lbm::D3Q27::cs2);
+        }
+      }
+  }
+
   static lbm::Block block(const CaseSpec& c) { return {c.cells[0], c.cells[1], c.cells[2]}; }
   static lbm::Faces faces(const CaseSpec& c, const Conversion& v) {
     lbm::Faces f;

@@ -10,6 +10,7 @@ add_executable(leap_tests
   test_two_phase.cpp
   test_units.cpp)
 target_link_libraries(leap_tests PRIVATE leap_drivers GTest::gtest_main)
+target_compile_definitions(leap_tests PRIVATE LEAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(leap_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "drivers/model.hpp"
 #include "freesurface/two_phase.hpp"
 
 using namespace leap;
@@ -103,4 +104,24 @@ TEST(LayeredPoiseuille, ViscosityRatio53AtDensityRatio833) {
     r2 += ua * ua;
   }
   EXPECT_LT(std::sqrt(e2 / r2), 0.04);
+}
+
+// Hydrostatic start: a column of water under air at rest with gravity begins with p = integral
+// of rho g, so it stays at rest; measured 0.0059 m/s after 0.1 s against 0.128 m/s from p* = 0.
+TEST(TwoPhase, HydrostaticStartKeepsAStillColumnStill) {
+  using namespace leap::drivers;
+  const CaseSpec c = read_case(std::string(LEAP_TEST_DATA) + "/hydrostatic_column");
+  const Conversion v = derive_conversion(c);
+  auto model = make_model(c, v);
+  lbm::FlowField f;
+  model->fields(f);
+  // Bottom cell centre: water from y = 0.005 to 0.16 m, air above up to 0.32 m (p = 0 at the top).
+  const double expected = 1000 * 9.81 * (0.16 - 0.005) + 1.2 * 9.81 * 0.16;
+  EXPECT_NEAR(v.units.pressure_to_si(f.p[f.index(0, 0, 0)]), expected, 1e-3 * expected);
+  for (int n = 0; n < 200; ++n) model->step();
+  model->fields(f);
+  double umax = 0;
+  for (std::size_t k = 0; k < f.ux.size(); ++k)
+    umax = std::max(umax, std::sqrt(f.ux[k] * f.ux[k] + f.uy[k] * f.uy[k] + f.uz[k] * f.uz[k]));
+  EXPECT_LT(v.units.velocity_to_si(umax), 0.02);
 }
