@@ -155,6 +155,13 @@ class Results:
         self.plots.append(filename)
         print("  plot: %s" % path)
 
+    def finish(self, fig, legend_axes=(), fontsize=7):
+        """Legends on legend_axes, the figure as <name>[_quick].png, the results JSON; returns the exit code."""
+        for ax in legend_axes:
+            ax.legend(fontsize=fontsize)
+        self.plot(fig, "%s%s.png" % (self.name, "_quick" if self.quick else ""))
+        return self.write()
+
     @property
     def failed(self):
         return any(r["status"] == "FAIL" for r in self.records)

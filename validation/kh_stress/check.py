@@ -36,9 +36,7 @@ def main():
     ax_p.plot(series["time_s"], series["phi_min"], label="phi min")
     ax_p.plot(series["time_s"], np.asarray(series["phi_max"]) - 1, label="phi max - 1")
     ax_p.set(xlabel="t (s)", title="phase-field bounds")
-    ax_p.legend(fontsize=7)
-    res.plot(fig, "kh_stress%s.png" % ("_quick" if args.quick else ""))
-    return res.write()
+    return res.finish(fig, (ax_p,))
 
 
 if __name__ == "__main__":

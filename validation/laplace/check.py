@@ -73,10 +73,7 @@ def main():
                         "quick: R = 16 cells, looser than the 2% required at R = 32; " + SOURCE, abs(errs[-1]) < 0.05)
     ax_p.set(xlabel="x / R (along the axis, y = z = dx/2)", ylabel="p / (2 sigma / R)", title="pressure profile")
     ax_r.set(xscale="log", yscale="log", xlabel="R (cells)", ylabel="|Delta p / (2 sigma / R) - 1|", title="Laplace error")
-    for ax in (ax_p, ax_r):
-        ax.legend(fontsize=7)
-    res.plot(fig, "laplace%s.png" % ("_quick" if args.quick else ""))
-    return res.write()
+    return res.finish(fig, (ax_p, ax_r))
 
 
 if __name__ == "__main__":

@@ -84,10 +84,7 @@ def main():
     ax_k.plot(t, ke, "-")
     ax_k.axvspan(t[i90], t[-1], color="0.85")
     ax_k.set(xlabel="t (s)", ylabel="kinetic energy (J)", title="approach to steady state")
-    for ax in (ax_u, ax_v):
-        ax.legend(fontsize=7)
-    res.plot(fig, "lid_driven_cavity%s.png" % ("_quick" if args.quick else ""))
-    return res.write()
+    return res.finish(fig, (ax_u, ax_v))
 
 
 if __name__ == "__main__":

@@ -79,10 +79,7 @@ def main():
     ax_prof.set(xlabel="u_x / u_max", ylabel="y / H", title="profiles (finest N)")
     ax_dev.set(xlabel="(u_x - u_analytic) / u_max", ylabel="y / H", title="deviation (finest N)")
     ax_dev.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
-    for ax in (ax_err, ax_prof, ax_dev):
-        ax.legend(fontsize=6)
-    res.plot(fig, "poiseuille%s.png" % ("_quick" if args.quick else ""))
-    return res.write()
+    return res.finish(fig, (ax_err, ax_prof, ax_dev), fontsize=6)
 
 
 if __name__ == "__main__":

@@ -55,10 +55,7 @@ def main():
     ax_a.semilogy(t, a[0] * np.exp(-NU * k ** 2 * t), "k-", label="A0 exp(-nu k^2 t)")
     ax_a.set(xlabel="t (s)", ylabel="amplitude of u_x (m/s)", title="shear wave decay")
     ax_r.set(xlabel="t (s)", ylabel="A / A_analytic - 1", title="relative deviation")
-    for ax in (ax_a, ax_r):
-        ax.legend(fontsize=7)
-    res.plot(fig, "shear_wave%s.png" % ("_quick" if args.quick else ""))
-    return res.write()
+    return res.finish(fig, (ax_a, ax_r))
 
 
 if __name__ == "__main__":
