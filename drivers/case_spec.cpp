@@ -30,8 +30,7 @@ FaceSpec read_face(Section& b, const std::string& key) {
   const toml::node* n = b.node(key);
   if (!n) b.fail(key, "missing boundary condition (one of periodic, no_slip, free_slip, moving_wall)");
   if (n->is_string()) {
-    Section tmp = b;  // re-read through choice for the message
-    f.type = to_type(tmp.choice(key, types, ""));
+    f.type = to_type(b.choice(key, types, ""));
     if (f.type == lbm::FaceType::moving_wall) b.fail(key, "a moving_wall needs a velocity: { type = \"moving_wall\", velocity = [u, v, w] }");
     return f;
   }
