@@ -149,7 +149,7 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     TwoPhaseSpec tp;
     read_fluid(fls, "water", tp.heavy_density, tp.heavy_viscosity);
     read_fluid(fls, "air", tp.light_density, tp.light_viscosity);
-    if (!(tp.light_density < tp.heavy_density)) fls.fail("air", "the air density must be below the water density");
+    if (!(tp.light_density <= tp.heavy_density)) fls.fail("air", "the air density must not exceed the water density");
     tp.surface_tension = fls.required_number("surface_tension", 0, kHuge, false, "N/m");
     tp.viscosity_interpolation = fls.choice("viscosity_interpolation", {"harmonic_mu", "linear_mu", "linear_nu"}, "harmonic_mu");
     Section& itf = r.section("interface");
