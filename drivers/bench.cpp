@@ -71,7 +71,8 @@ std::string cpu_model() {
 }
 
 // A water drop (R = size/4) in air in a periodic box, water/air properties, tau_water = 0.56:
-// the full coupled step (phase field, forces, velocity-based central-moment hydrodynamics).
+// the full coupled step (phase field, all forces including gravity, Vreman LES, velocity-based
+// central-moment hydrodynamics).
 std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision) {
   CaseSpec c;
   c.name = "bench_two_phase";
@@ -85,7 +86,10 @@ std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const
   drop.point = {size * c.dx / 2, size * c.dx / 2, size * c.dx / 2};
   drop.radius = size * c.dx / 4;
   tp.shapes = {drop};
+  tp.les_model = "vreman";
+  tp.les_constant = 0.07;
   c.two_phase = tp;
+  c.acceleration = {0, -9.81, 0};
   c.density = tp.heavy_density;
   c.kinematic_viscosity = tp.heavy_viscosity;
   c.dt_rule = TimeStepRule::tau;
@@ -169,7 +173,7 @@ int run_bench(const BenchOptions& o) {
         for (int t : o.threads) {
           omp_set_num_threads(t);
           const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
-          emit("two-phase", "D3Q15+" + lat, prec, "central_moment", size, t, steps, el, two_phase_bytes(lat, prec));
+          emit("two-phase", "D3Q15+" + lat, prec, "cm+vreman", size, t, steps, el, two_phase_bytes(lat, prec));
         }
       }
   if (o.json) {

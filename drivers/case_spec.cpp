@@ -43,6 +43,12 @@ FaceSpec read_face(Section& b, const std::string& key) {
     if (!v) t.fail("velocity", "missing required key for a moving_wall (m/s)");
     f.velocity = *v;
   }
+  if (t.has("contact_angle")) {
+    if (f.type != lbm::FaceType::no_slip && f.type != lbm::FaceType::moving_wall)
+      t.fail("contact_angle", "a contact angle belongs to a wall (no_slip or moving_wall)");
+    // 5..175 degrees: the ghost value of the wetting condition stays in [0, 1] (|a| < 1 for W >= 2).
+    f.contact_angle = t.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
+  }
   t.check_unused();
   return f;
 }
@@ -155,10 +161,17 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     Section& itf = r.section("interface");
     tp.width = itf.number("width", 4.0, 2.0, 10.0);
     tp.mobility = itf.number("mobility", 0.05, 0, 1, true);
+    Section& les = r.section("les");
+    tp.les_model = les.choice("model", {"none", "vreman", "smagorinsky"}, "none");
+    // Vreman (2004): c = 2.5 C_s^2, about 0.07 for C_s = 0.17; Smagorinsky C_s = 0.17 (DESIGN 3).
+    tp.les_constant = les.number("constant", tp.les_model == "smagorinsky" ? 0.17 : 0.07, 0, 1, true);
+    if (les.has("constant") && tp.les_model == "none") les.fail("constant", "set [les] model = \"vreman\" or \"smagorinsky\" to use a constant");
     c.two_phase = tp;
     c.density = tp.heavy_density;
     c.kinematic_viscosity = tp.heavy_viscosity;
   } else {
+    Section& les = r.section("les");
+    if (les.present()) throw CaseError(case_message(file, les.line(), "[les]", "LES is implemented for two-phase cases ([fluids]) only"));
     c.density = fl.number("density", 1000.0, 0, kHuge, true, "kg/m^3");
     auto nu = fl.number("kinematic_viscosity", 0, kHuge, true, "m^2/s");
     auto mu = fl.number("dynamic_viscosity", 0, kHuge, true, "Pa s");
@@ -207,6 +220,8 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     c.faces[k] = read_face(b, lbm::face_name(k));
     if (c.faces[k].velocity[k / 2] != 0)
       b.fail(lbm::face_name(k), "a moving_wall slides in its own plane: the velocity component normal to the face must be 0");
+    if (c.faces[k].contact_angle != 90 && !c.two_phase)
+      b.fail(lbm::face_name(k), "contact_angle needs a two-phase case ([fluids])");
   }
   for (int a = 0; a < 3; ++a) {
     const bool p0 = c.faces[2 * a].type == lbm::FaceType::periodic;

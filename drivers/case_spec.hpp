@@ -15,6 +15,7 @@ namespace leap::drivers {
 struct FaceSpec {
   lbm::FaceType type = lbm::FaceType::periodic;
   std::array<double, 3> velocity{0, 0, 0};  // m/s (moving_wall)
+  double contact_angle = 90;                // degrees, through the water (walls in two-phase cases)
 };
 
 struct ShearWaveSpec {
@@ -44,6 +45,9 @@ struct TwoPhaseSpec {
   double width = 4.0, mobility = 0.05;                  // interface width (cells), mobility (lattice)
   std::vector<ShapeSpec> shapes;
   std::array<double, 3> velocity_heavy{0, 0, 0}, velocity_light{0, 0, 0};  // m/s
+  // [les]
+  std::string les_model = "none";  // "none", "vreman", "smagorinsky"
+  double les_constant = 0;         // Vreman c or Smagorinsky C_s
 };
 
 struct CaseSpec {

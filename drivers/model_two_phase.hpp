@@ -114,7 +114,13 @@ class TwoPhaseModel final : public Model {
     p.nu_heavy = v.nu_lattice;
     p.nu_light = v.nu_light_lattice;
     p.sigma = v.sigma_lattice;
-    p.phase = {tp.mobility, tp.width};
+    p.phase.mobility = tp.mobility;
+    p.phase.width = tp.width;
+    for (int k = 0; k < 6; ++k) p.phase.contact_angle[std::size_t(k)] = c.faces[k].contact_angle * M_PI / 180.0;
+    p.les = tp.les_model == "vreman"        ? lbm::LesModel::vreman
+            : tp.les_model == "smagorinsky" ? lbm::LesModel::smagorinsky
+                                            : lbm::LesModel::none;
+    p.les_constant = tp.les_constant;
     p.omega_bulk = c.bulk_rate;
     for (int a = 0; a < 3; ++a) {
       p.gravity[a] = v.units.acceleration_to_lattice(c.acceleration[a]);

@@ -50,6 +50,17 @@ Conversion derive_conversion(const CaseSpec& c) {
     if (M < v.peak_lattice_velocity * W / 4)
       v.warnings.push_back(fmt::format("[interface] mobility {} is below |u|max W / 4 = {:.4f}: the phase field may lose boundedness",
                                        M, v.peak_lattice_velocity * W / 4));
+    // Capillary time-step limit (Brackbill, Kothe & Zemach 1992, J. Comput. Phys. 100, 335):
+    // dt < sqrt(rho_mean dx^3 / (2 pi sigma)), i.e. 2 pi sigma_lat / rho_mean < 1 in lattice units.
+    const double cap = 2 * M_PI * v.sigma_lattice / (0.5 * (1.0 + v.rho_light_lattice));
+    if (cap >= 1.0)
+      throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " +
+                      fmt::format("unstable parameters: surface tension {} N/m is {:.4g} in lattice units, beyond the capillary "
+                                  "time-step limit (2 pi sigma_lat / rho_mean = {:.3g} >= 1); reduce dt or [fluids] surface_tension",
+                                  c.two_phase->surface_tension, v.sigma_lattice, cap));
+    if (cap > 0.1)
+      v.warnings.push_back(fmt::format("sigma_lat = {:.3g} is near the capillary time-step limit (2 pi sigma_lat / rho_mean = {:.3f}, "
+                                       "limit 1)", v.sigma_lattice, cap));
     if (v.tau_light > 3.0)
       v.warnings.push_back(fmt::format("air tau = {:.3f} > 3: walls lose accuracy in the air; reduce dt", v.tau_light));
     if (v.peak_lattice_velocity > 0.05 * (1 + 1e-9))
@@ -64,7 +75,10 @@ Conversion derive_conversion(const CaseSpec& c) {
                                      v.tau - 0.5, lbm::collision_name(c.collision)));
   if (v.tau - 0.5 < 1e-3)
     v.warnings.push_back(fmt::format("tau - 1/2 = {:.2e}: the flow is far beyond what the lattice resolves (cell Reynolds {:.0f}); "
-                                     "stability rests on the collision operator", v.tau - 0.5, v.reynolds_cell));
+                                     "stability rests on the collision operator{}", v.tau - 0.5, v.reynolds_cell,
+                                     !c.two_phase                         ? ""
+                                     : c.two_phase->les_model != "none" ? " and the LES"
+                                                                          : " alone: consider [les] model = \"vreman\""));
   if (v.tau > 3.0)
     v.warnings.push_back(fmt::format("tau = {:.3f} > 3: bounce-back walls lose accuracy; reduce dt", v.tau));
   if (v.acceleration_lattice > 1e-3)
@@ -95,6 +109,12 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
                      tp.light_density, tp.light_viscosity, v.rho_light_lattice, 1 / v.rho_light_lattice, v.nu_light_lattice, v.tau_light);
     s += fmt::format("interface   sigma = {:.6g} N/m -> sigma_lat = {:.6g}, W = {} cells, M = {}, viscosity {}\n", tp.surface_tension,
                      v.sigma_lattice, tp.width, tp.mobility, tp.viscosity_interpolation);
+    s += tp.les_model == "none" ? std::string("les         off\n")
+                                : fmt::format("les         {}, constant {} (eddy viscosity added to nu; filter width dx)\n",
+                                              tp.les_model, tp.les_constant);
+    for (int k = 0; k < 6; ++k)
+      if (c.faces[k].contact_angle != 90)
+        s += fmt::format("wetting     {}: contact angle {} degrees\n", lbm::face_name(k), c.faces[k].contact_angle);
   }
   s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",
                    c.peak_speed, v.peak_lattice_velocity, v.mach, v.reynolds_cell);

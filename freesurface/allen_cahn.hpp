@@ -6,9 +6,19 @@
 //   M = c_s^2 (tau_phi - 1/2): the first moment relaxes at omega_phi = 1 / (1/2 + 3 M), all
 //   other moments at 1 (set to hbar^eq).
 // phi = 1 water, 0 air. Streams in place (AA pattern) with the lbm/ kernels; walls are
-// bounce-back for h (no flux) and zero-gradient for phi (neutral wetting, 90 degrees; the
-// contact-angle condition comes with the two-phase coupling). The velocity is an input field on
-// the padded block, owned by the hydrodynamics.
+// bounce-back for h (no flux). Wetting (DESIGN 2; Fakhari & Bolster 2017, J. Comput. Phys. 334,
+// 620): n_s . grad(phi) = -(4/W) cos(theta) phi (1 - phi) at a wall (n_s into the fluid, theta the
+// contact angle measured through the water), imposed through the ghost phi behind the wall. For
+// the equilibrium profile phi = 1 / (1 + exp(-4 psi / W)) the condition says n_s . grad(psi) =
+// -cos(theta) for the signed distance psi = (W/4) ln(phi / (1 - phi)), so the ghost, one cell
+// behind the fluid cell, takes psi_s = psi_f + cos(theta):
+//   phi_s = phi_f / (phi_f + (1 - phi_f) exp(-4 cos(theta) / W)),
+// exact for a flat interface meeting the wall at theta. (The finite-difference form of the same
+// condition, phi_s - phi_f = (4/W) cos(theta) phi_w (1 - phi_w) at the half-way phi_w, is only
+// first-order in the tails of a W = 4 profile: a drop set to 30 degrees spread to 26.2 and was
+// still spreading, docs/two-phase.md.) Periodic ghosts are images, free-slip ghosts copies (zero
+// gradient). The velocity is an input field on the padded block, owned by the hydrodynamics.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -25,14 +35,25 @@ namespace leap::freesurface {
 struct PhaseFieldParams {
   double mobility = 0.05;  // M, lattice units
   double width = 4.0;      // W, cells
+  // Contact angle (radians, through the water) per face, in lbm::Faces order (x_min, x_max, ...);
+  // used on wall faces (no_slip, moving_wall) only.
+  std::array<double, 6> contact_angle{M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2};
 };
+
+// The ghost value that imposes the wetting condition, with E = exp(-4 s / W), s the sum of
+// cos(theta) over the walls crossed (one for a face, two or three behind an edge or a corner).
+// phi_f outside [0, 1] (round-off of the transport) keeps its excess: the ghost is continuous.
+inline double wetting_ghost(double phi_f, double E) {
+  const double f = std::min(std::max(phi_f, 0.0), 1.0);
+  return f / (f + (1.0 - f) * E) + (phi_f - f);
+}
 
 template <class D, class T>
 class AllenCahn {
  public:
   AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
       : block_(b), faces_(faces), params_(p), h_(b), links_(make_links(b, faces)),
-        ghosts_(make_ghost_map(b, faces)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {
+        ghosts_(make_ghost_map(b, faces, p)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {
     for (int i = 0; i < 27; ++i) off27_[std::size_t(i)] = b.offset(lbm::D3Q27::c[i]);
   }
 
@@ -123,23 +144,35 @@ class AllenCahn {
     fill_ghosts();
   }
 
-  // Ghost phi: periodic image, or the adjacent interior cell (zero normal gradient): a list of
-  // (ghost, source) pairs built once.
-  static std::vector<std::pair<std::size_t, std::size_t>> make_ghost_map(const lbm::Block& b, const lbm::Faces& faces) {
-    std::vector<std::pair<std::size_t, std::size_t>> map;
+  // Ghost phi: periodic image, or from the adjacent interior cell: a copy (zero normal gradient)
+  // or, behind a wall with a contact angle other than 90 degrees, the wetting value. A ghost
+  // beyond an edge or a corner of two walls sums the walls' coefficients. Built once.
+  struct Ghost {
+    std::size_t ghost, source;
+    double E;  // wetting factor exp(-4 s / W); exactly 1: a copy
+  };
+  static std::vector<Ghost> make_ghost_map(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& prm) {
+    std::vector<Ghost> map;
     const int n[3] = {b.nx, b.ny, b.nz};
     for (int z = -1; z <= b.nz; ++z)
       for (int y = -1; y <= b.ny; ++y)
         for (int x = -1; x <= b.nx; ++x) {
           int p[3] = {x, y, z};
           bool ghost = false;
+          double shift = 0;
           for (int a = 0; a < 3; ++a) {
             if (p[a] >= 0 && p[a] < n[a]) continue;
             ghost = true;
-            const bool periodic = faces[2 * a + (p[a] < 0 ? 0 : 1)].type == lbm::FaceType::periodic;
+            const int face = 2 * a + (p[a] < 0 ? 0 : 1);
+            const lbm::FaceType t = faces[std::size_t(face)].type;
+            const bool periodic = t == lbm::FaceType::periodic;
+            if (t == lbm::FaceType::no_slip || t == lbm::FaceType::moving_wall) {
+              const double c = std::cos(prm.contact_angle[std::size_t(face)]);
+              if (std::abs(c) > 1e-12) shift += c;  // 90 degrees: exactly a copy
+            }
             p[a] = periodic ? (p[a] + n[a]) % n[a] : (p[a] < 0 ? 0 : n[a] - 1);
           }
-          if (ghost) map.emplace_back(b.index(x, y, z), b.index(p[0], p[1], p[2]));
+          if (ghost) map.push_back({b.index(x, y, z), b.index(p[0], p[1], p[2]), shift == 0 ? 1.0 : std::exp(-4.0 * shift / prm.width)});
           if (!ghost && x == 0 && b.nx > 1) x = b.nx - 2;  // skip the interior of the row
         }
     return map;
@@ -148,7 +181,10 @@ class AllenCahn {
   void fill_ghosts() {
     const std::ptrdiff_t n = std::ptrdiff_t(ghosts_.size());
 #pragma omp parallel for schedule(static) if (n > lbm::kParallelMinimum)
-    for (std::ptrdiff_t k = 0; k < n; ++k) phi_[ghosts_[std::size_t(k)].first] = phi_[ghosts_[std::size_t(k)].second];
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+      const Ghost& g = ghosts_[std::size_t(k)];
+      phi_[g.ghost] = g.E == 1.0 ? phi_[g.source] : wetting_ghost(phi_[g.source], g.E);
+    }
   }
 
   // n = grad(phi)/|grad(phi)| with the isotropic D3Q27 stencil grad = 3 sum w_i c_i phi(x + c_i).
@@ -180,7 +216,7 @@ class AllenCahn {
   PhaseFieldParams params_;
   lbm::Populations<D, T> h_;
   lbm::BoundaryLinks links_;
-  std::vector<std::pair<std::size_t, std::size_t>> ghosts_;
+  std::vector<Ghost> ghosts_;
   std::array<std::ptrdiff_t, 27> off27_{};
   std::vector<double> phi_, normal_;
 };

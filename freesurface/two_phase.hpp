@@ -31,6 +31,8 @@ struct TwoPhaseParams {
   std::array<double, 3> force_density{0, 0, 0};    // lattice uniform force per volume
   double omega_bulk = 1.0;
   ViscosityInterpolation viscosity = ViscosityInterpolation::harmonic_mu;
+  lbm::LesModel les = lbm::LesModel::none;
+  double les_constant = 0.07;  // Vreman c, or Smagorinsky C_s
 };
 
 // Interface policy for lbm::VelocityBasedCollision: everything the hydrodynamics needs from phi.
@@ -41,12 +43,14 @@ struct TwoPhaseParams {
 // harmonic viscosity): L2 error 19.5% with grad(rho), 3.1% with rho grad(ln rho). The pressure
 // force keeps (rho+ - rho-) grad(phi), the stencil of the surface-tension force, so that a static
 // drop stays balanced.
-template <ViscosityInterpolation V>
+// The interpolation is a run-time choice: all three are a few operations per cell next to the
+// collision, and one kernel per choice would triple the instantiations.
 struct PhaseFieldInterface {
   const double* phi;
   const double* log_rho;
   std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets on the padded block
   double rho_h, rho_l, nu_h, nu_l, beta, kappa;
+  ViscosityInterpolation viscosity;
 
   [[gnu::always_inline]] inline lbm::InterfaceCell operator()(std::size_t n) const {
     using S = lbm::D3Q27;
@@ -70,9 +74,12 @@ struct PhaseFieldInterface {
     const double mu = 4.0 * beta * p * (p - 1.0) * (p - 0.5) - kappa * lap;
     lbm::InterfaceCell c;
     c.rho = rho_l + p * (rho_h - rho_l);
-    if constexpr (V == ViscosityInterpolation::linear_nu) c.nu = nu_l + p * (nu_h - nu_l);
-    else if constexpr (V == ViscosityInterpolation::linear_mu) c.nu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho;
-    else c.nu = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
+    const double nu_lin = nu_l + p * (nu_h - nu_l);
+    const double nu_mu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho;
+    const double nu_harm = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
+    c.nu = viscosity == ViscosityInterpolation::linear_nu   ? nu_lin
+           : viscosity == ViscosityInterpolation::linear_mu ? nu_mu
+                                                            : nu_harm;
 #pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) {
       c.grad_rho[a] = (rho_h - rho_l) * g[a];
@@ -89,7 +96,8 @@ class TwoPhase {
   TwoPhase(const lbm::Block& b, const lbm::Faces& faces, const TwoPhaseParams& p)
       : block_(b), params_(p), phase_(b, faces, p.phase), g_(b),
         links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
-        log_rho_(b.padded_cells(), 0.0) {}
+        u_next_(3 * b.padded_cells(), 0.0), log_rho_(b.padded_cells(), 0.0),
+        velocity_ghosts_(make_velocity_ghosts(b, faces)) {}
 
   const lbm::Block& block() const { return block_; }
   const AllenCahn<Dh, T>& phase() const { return phase_; }
@@ -114,16 +122,19 @@ class TwoPhase {
             g_.at(i, n) = T(pstar[k] * Dg::w[i] + Dg::w[i] * (3 * cu + 4.5 * cu * cu - 1.5 * usq));
           }
         }
+    fill_velocity_ghosts();
   }
 
   void step() {
     phase_.step(u_);
     update_log_density();
-    switch (params_.viscosity) {
-      case ViscosityInterpolation::linear_nu: hydrodynamics<ViscosityInterpolation::linear_nu>(); break;
-      case ViscosityInterpolation::linear_mu: hydrodynamics<ViscosityInterpolation::linear_mu>(); break;
-      case ViscosityInterpolation::harmonic_mu: hydrodynamics<ViscosityInterpolation::harmonic_mu>(); break;
+    switch (params_.les) {
+      case lbm::LesModel::none: hydrodynamics<lbm::LesModel::none>(); break;
+      case lbm::LesModel::vreman: hydrodynamics<lbm::LesModel::vreman>(); break;
+      case lbm::LesModel::smagorinsky: hydrodynamics<lbm::LesModel::smagorinsky>(); break;
     }
+    u_.swap(u_next_);
+    if (params_.les != lbm::LesModel::none) fill_velocity_ghosts();
     ++steps_;
   }
 
@@ -157,15 +168,73 @@ class TwoPhase {
   long steps_done() const { return steps_; }
 
  private:
-  template <ViscosityInterpolation V>
+  template <lbm::LesModel M>
   void hydrodynamics() {
     const TwoPhaseParams& p = params_;
-    PhaseFieldInterface<V> iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
-                                 p.nu_light, 12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width};
+    PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
+                              p.nu_light, 12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width, p.viscosity};
     for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
-    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface<V>> op{iface, u_.data(), block_.padded_cells(),
-                                                                        p.gravity, p.force_density, p.omega_bulk};
+    lbm::EddyViscosity<M> les{u_.data(), block_.padded_cells(), {}, p.les_constant};
+    for (int a = 0; a < 3; ++a) {
+      lbm::Vel e{0, 0, 0};
+      e[a] = -1;
+      les.off[2 * a] = block_.offset(e);
+      e[a] = 1;
+      les.off[2 * a + 1] = block_.offset(e);
+    }
+    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>> op{
+        iface, les, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk};
     lbm::collide_stream<Dg, T>(g_, links_, op);
+  }
+
+  // Ghost velocities for the LES gradient: u_g = m u_src + o per component. Periodic: the image;
+  // wall (half-way, at distance 1/2): the linear extrapolation through the wall velocity,
+  // 2 u_wall - u_src; free-slip: the mirror (normal component negated). Across an edge or a
+  // corner the rules of the crossed faces compose.
+  struct VelocityGhost {
+    std::size_t ghost, source;
+    double m[3], o[3];
+  };
+  static std::vector<VelocityGhost> make_velocity_ghosts(const lbm::Block& b, const lbm::Faces& faces) {
+    std::vector<VelocityGhost> map;
+    const int n[3] = {b.nx, b.ny, b.nz};
+    for (int z = -1; z <= b.nz; ++z)
+      for (int y = -1; y <= b.ny; ++y)
+        for (int x = -1; x <= b.nx; ++x) {
+          int q[3] = {x, y, z};
+          VelocityGhost g{b.index(x, y, z), 0, {1, 1, 1}, {0, 0, 0}};
+          bool ghost = false;
+          for (int a = 0; a < 3; ++a) {
+            if (q[a] >= 0 && q[a] < n[a]) continue;
+            ghost = true;
+            const lbm::Face& f = faces[std::size_t(2 * a + (q[a] < 0 ? 0 : 1))];
+            if (f.type == lbm::FaceType::periodic) {
+              q[a] = (q[a] + n[a]) % n[a];
+              continue;
+            }
+            q[a] = q[a] < 0 ? 0 : n[a] - 1;
+            for (int c = 0; c < 3; ++c) {  // compose u -> m' u + o' after the faces already crossed
+              double mc = 1, oc = 0;
+              if (f.type == lbm::FaceType::free_slip) mc = c == a ? -1 : 1;
+              else { mc = -1; oc = 2 * f.velocity[std::size_t(c)]; }
+              g.m[c] *= mc;
+              g.o[c] = mc * g.o[c] + oc;
+            }
+          }
+          if (!ghost) {
+            if (x == 0 && b.nx > 1) x = b.nx - 2;  // skip the interior of the row
+            continue;
+          }
+          g.source = b.index(q[0], q[1], q[2]);
+          map.push_back(g);
+        }
+    return map;
+  }
+
+  void fill_velocity_ghosts() {
+    const std::size_t cells = block_.padded_cells();
+    for (const VelocityGhost& g : velocity_ghosts_)
+      for (int a = 0; a < 3; ++a) u_[a * cells + g.ghost] = g.m[a] * u_[a * cells + g.source] + g.o[a];
   }
 
   // ln rho(phi) on the padded block (ghosts included: phi's ghosts are already boundary images).
@@ -183,7 +252,8 @@ class TwoPhase {
   AllenCahn<Dh, T> phase_;
   lbm::Populations<Dg, T> g_;
   lbm::BoundaryLinks links_;
-  std::vector<double> u_, log_rho_;
+  std::vector<double> u_, u_next_, log_rho_;
+  std::vector<VelocityGhost> velocity_ghosts_;
   long steps_ = 0;
 };
 

@@ -9,12 +9,16 @@
 // operator of central_moment.hpp collides it with the acceleration F / rho and p* w_i is added
 // back; the pressure then obeys d(p*)/dt + div(u) = 0 (artificial compressibility).
 // The interface (density, its gradient, surface-tension force, viscosity per cell) comes from a
-// policy supplied by the owner of the phase field, so lbm/ stays free of phase-field physics.
+// policy supplied by the owner of the phase field, so lbm/ stays free of phase-field physics; the
+// eddy viscosity (les.hpp) from a second policy that reads the last step's velocity u_in. The new
+// velocity goes to u_out, a separate field, so that no cell reads a neighbour's already updated u
+// (results independent of the thread count and sweep order).
 #include <array>
 #include <cstddef>
 
 #include "central_moment.hpp"
 #include "descriptors.hpp"
+#include "les.hpp"
 #include "static_for.hpp"
 
 namespace leap::lbm {
@@ -27,10 +31,12 @@ struct InterfaceCell {
   double nu;            // local kinematic viscosity (lattice units)
 };
 
-template <class D, class T, class Interface>
+template <class D, class T, class Interface, class Turbulence = EddyViscosity<LesModel::none>>
 struct VelocityBasedCollision {
   Interface interface;
-  double* u;  // velocity on the padded block, component a at [a * cells + n]; read (last step) and written
+  Turbulence turbulence;
+  const double* u_in;  // last step's velocity on the padded block, component a at [a * cells + n]
+  double* u_out;       // this step's velocity (same layout)
   std::size_t cells;
   std::array<double, 3> gravity{0, 0, 0};     // acceleration, lattice units (force rho g)
   std::array<double, 3> force_density{0, 0, 0};  // uniform force per volume (a driving pressure gradient)
@@ -41,8 +47,8 @@ struct VelocityBasedCollision {
     double p, j[3], m2[6];
     raw_moments<D>(g, p, j, m2);
     const double P[3][3] = {{m2[0], m2[3], m2[4]}, {m2[3], m2[1], m2[5]}, {m2[4], m2[5], m2[2]}};
-    const double tau = 0.5 + 3.0 * ic.nu, visc = (tau - 0.5) / tau, cs2 = D::cs2;
-    double v[3] = {u[n], u[cells + n], u[2 * cells + n]};
+    const double tau = 0.5 + 3.0 * (ic.nu + turbulence(n)), visc = (tau - 0.5) / tau, cs2 = D::cs2;
+    double v[3] = {u_in[n], u_in[cells + n], u_in[2 * cells + n]};
     double F[3];
 #pragma GCC unroll 2
     for (int it = 0; it < 2; ++it) {
@@ -61,9 +67,9 @@ struct VelocityBasedCollision {
     const std::array<double, 3> acc{F[0] / ic.rho, F[1] / ic.rho, F[2] / ic.rho};
     central_moment_collide<D, double, true>(f, 1.0 / tau, omega_bulk, acc);
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = T(f[I] + p * D::w[I]); });
-    u[n] = v[0];
-    u[cells + n] = v[1];
-    u[2 * cells + n] = v[2];
+    u_out[n] = v[0];
+    u_out[cells + n] = v[1];
+    u_out[2 * cells + n] = v[2];
   }
 };
 

@@ -5,6 +5,8 @@ add_executable(leap_tests
   test_collision.cpp
   test_descriptors.cpp
   test_interface_diagnostics.cpp
+  test_les.cpp
+  test_wetting.cpp
   test_determinism.cpp
   test_allen_cahn.cpp
   test_two_phase.cpp

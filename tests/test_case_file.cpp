@@ -88,7 +88,7 @@ TEST(CaseFile, UnknownSectionIsAnError) {
 
 TEST(CaseFile, TwoPhaseCaseNeedsBothFluidsAndAWaterRegion) {
   std::string tp = replace(kValid, "[fluid]\nkinematic_viscosity = 1e-6\n",
-                           "[fluids]\nwater = { density = 1000.0, dynamic_viscosity = 1e-3 }\nsurface_tension = 0.07\n");
+                           "[fluids]\nwater = { density = 1000.0, dynamic_viscosity = 1e-3 }\nsurface_tension = 1e-5\n");
   const std::string e = error_of("tp_air", tp);
   EXPECT_NE(e.find("[fluids] air: missing fluid"), std::string::npos) << e;
   tp = replace(tp, "surface_tension", "air = { density = 1.2, dynamic_viscosity = 1.8e-5 }\nsurface_tension");
@@ -98,6 +98,12 @@ TEST(CaseFile, TwoPhaseCaseNeedsBothFluidsAndAWaterRegion) {
   EXPECT_EQ(ok, "");
   const std::string bad = error_of("tp_shape", tp + "[initial.water]\nshapes = [{ type = \"sphere\", centre = [0, 0, 0], radius = 1 }]\n");
   EXPECT_NE(bad.find("shapes[0]"), std::string::npos) << bad;
+  // Real water's 0.07 N/m on this grid and time step is 1.75 in lattice units: beyond the capillary
+  // time-step limit, refused before any compute with the key that fixes dt.
+  const std::string cap = error_of("tp_cap", replace(tp, "surface_tension = 1e-5", "surface_tension = 0.07") +
+                                                 "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n");
+  EXPECT_NE(cap.find("capillary time-step limit"), std::string::npos) << cap;
+  EXPECT_NE(cap.find("[time]"), std::string::npos) << cap;
 }
 
 TEST(CaseFile, WrongTypeNamesKey) {
