@@ -170,6 +170,8 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       .add("nu_lattice", conv.nu_lattice)
       .add("peak_lattice_velocity", conv.peak_lattice_velocity)
       .add("lattice_mach", conv.mach)
+      .add("les", c.two_phase ? c.two_phase->les_model : std::string("none"))
+      .add("les_constant", c.two_phase ? c.two_phase->les_constant : 0.0)
       .add_raw("final", fin.str(2))
       .add_raw("warnings", warnings)
       .add("fields", std::string("fields.xdmf"))

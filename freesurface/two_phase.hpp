@@ -90,6 +90,23 @@ struct PhaseFieldInterface {
   }
 };
 
+// The surface tension an equilibrium interface carries on the lattice. Across a flat interface
+// with the profile phi = 1/2 + 1/2 tanh(2 x / W), the Laplace jump of a drop is (D - 1)/R times
+// kappa sum_j g_j^2, g the central difference of phi; in the continuum kappa int phi'^2 = sigma,
+// on the lattice the sum falls short: 0.939 sigma at W = 4, 0.960 at W = 5, 0.972 at W = 6
+// (independent of where the interface sits within a cell to 1e-6). Measured with the force
+// mu_phi grad(phi) of an initial drop at R = 32, W = 4: Delta p 6.0% below 2 sigma / R, and a
+// static drop at density ratio 1 settled 6.4% below. Dividing beta and kappa by this factor gives
+// the equilibrium interface its physical sigma; the profile (beta / kappa) is unchanged.
+inline double lattice_surface_tension_factor(double width) {
+  double s = 0;
+  for (int j = -200; j <= 200; ++j) {
+    const double g = 0.25 * (std::tanh(2.0 * (j + 1) / width) - std::tanh(2.0 * (j - 1) / width));
+    s += g * g;
+  }
+  return 1.5 * width * s;
+}
+
 template <class Dh, class Dg, class T>
 class TwoPhase {
  public:
@@ -97,7 +114,7 @@ class TwoPhase {
       : block_(b), params_(p), phase_(b, faces, p.phase), g_(b),
         links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
         u_next_(3 * b.padded_cells(), 0.0), log_rho_(b.padded_cells(), 0.0),
-        velocity_ghosts_(make_velocity_ghosts(b, faces)) {}
+        velocity_ghosts_(make_velocity_ghosts(b, faces)), sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {}
 
   const lbm::Block& block() const { return block_; }
   const AllenCahn<Dh, T>& phase() const { return phase_; }
@@ -171,8 +188,9 @@ class TwoPhase {
   template <lbm::LesModel M>
   void hydrodynamics() {
     const TwoPhaseParams& p = params_;
+    const double sigma = p.sigma / sigma_factor_;
     PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
-                              p.nu_light, 12.0 * p.sigma / p.phase.width, 1.5 * p.sigma * p.phase.width, p.viscosity};
+                              p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width, p.viscosity};
     for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
     lbm::EddyViscosity<M> les{u_.data(), block_.padded_cells(), {}, p.les_constant};
     for (int a = 0; a < 3; ++a) {
@@ -254,6 +272,7 @@ class TwoPhase {
   lbm::BoundaryLinks links_;
   std::vector<double> u_, u_next_, log_rho_;
   std::vector<VelocityGhost> velocity_ghosts_;
+  double sigma_factor_;
   long steps_ = 0;
 };
 

@@ -30,7 +30,7 @@ TOL_STEADY = 0.5                # degrees over the last fifth of the run (this c
 SOURCE = "imposed contact angle (Young); wetting condition of Fakhari & Bolster 2017"
 # Full: drop of radius 40 cells on a 256 x 72 wall; quick: 20 cells on 128 x 40. tau = 0.65 (nu_lat = 0.05
 # in water, 0.78 in air) damps the drop's capillary oscillations within the run (Ohnesorge number 0.3).
-FULL = dict(cells=[256, 72, 1], radius=40, steps=40000)
+FULL = dict(cells=[256, 72, 1], radius=40, steps=60000)
 QUICK = dict(cells=[128, 40, 1], radius=20, steps=16000)
 START = {30.0: 60.0, 90.0: 60.0, 150.0: 120.0}  # initial cap angle (degrees)
 TAU = 0.65
