@@ -8,6 +8,7 @@ add_library(leap_drivers
   model_two_phase_d3q19_float.cpp
   model_two_phase_d3q27_double.cpp
   model_two_phase_d3q27_float.cpp
+  model_two_phase_q27_d3q27_double.cpp
   output.cpp
   run.cpp
   toml_reader.cpp

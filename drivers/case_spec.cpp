@@ -161,6 +161,7 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     Section& itf = r.section("interface");
     tp.width = itf.number("width", 4.0, 2.0, 10.0);
     tp.mobility = itf.number("mobility", 0.05, 0, 1, true);
+    tp.phase_lattice = itf.choice("lattice", {"D3Q15", "D3Q27"}, "D3Q15");
     Section& les = r.section("les");
     tp.les_model = les.choice("model", {"none", "vreman", "smagorinsky"}, "none");
     // Vreman (2004): c = 2.5 C_s^2, about 0.07 for C_s = 0.17; Smagorinsky C_s = 0.17 (DESIGN 3).
@@ -209,6 +210,9 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   c.bulk_rate = l.number("bulk_rate", 1.0, 0, 2, true);
   if (c.two_phase && c.collision != lbm::CollisionKind::central_moment)
     l.fail("collision", "two-phase flow runs with the central-moment operator only");
+  if (c.two_phase && c.two_phase->phase_lattice == "D3Q27" &&
+      (c.lattice != lbm::LatticeKind::d3q27 || c.precision != lbm::Precision::float64))
+    r.section("interface").fail("lattice", "the D3Q27 phase field is built for velocity_set = \"D3Q27\" with precision = \"double\"");
 
   Section& f = r.section("forcing");
   c.acceleration = f.vec3("acceleration", "m/s^2").value_or(std::array<double, 3>{0, 0, 0});

@@ -43,6 +43,7 @@ struct TwoPhaseSpec {
   double surface_tension = 0.0728;                      // N/m
   std::string viscosity_interpolation = "harmonic_mu";
   double width = 4.0, mobility = 0.05;                  // interface width (cells), mobility (lattice)
+  std::string phase_lattice = "D3Q15";                  // lattice of the phase field
   std::vector<ShapeSpec> shapes;
   std::array<double, 3> velocity_heavy{0, 0, 0}, velocity_light{0, 0, 0};  // m/s
   // [les]

@@ -30,5 +30,7 @@ std::unique_ptr<Model> make_two_phase_d3q19_double(const CaseSpec&, const Conver
 std::unique_ptr<Model> make_two_phase_d3q19_float(const CaseSpec&, const Conversion&);
 std::unique_ptr<Model> make_two_phase_d3q27_double(const CaseSpec&, const Conversion&);
 std::unique_ptr<Model> make_two_phase_d3q27_float(const CaseSpec&, const Conversion&);
+// The D3Q27 phase field ([interface] lattice = "D3Q27"): D3Q27 hydrodynamics, double only.
+std::unique_ptr<Model> make_two_phase_q27_d3q27_double(const CaseSpec&, const Conversion&);
 
 }  // namespace leap::drivers

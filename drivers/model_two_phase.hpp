@@ -9,10 +9,10 @@
 
 namespace leap::drivers {
 
-template <class Dg, class T>
+template <class Dh, class Dg, class T>
 class TwoPhaseModel final : public Model {
  public:
-  using Solver = freesurface::TwoPhase<lbm::D3Q15, Dg, T>;
+  using Solver = freesurface::TwoPhase<Dh, Dg, T>;
 
   TwoPhaseModel(const CaseSpec& c, const Conversion& v) : solver_(block(c), faces(c, v), params(c, v)) {
     const TwoPhaseSpec& tp = *c.two_phase;

@@ -3,6 +3,6 @@
 
 namespace leap::drivers {
 std::unique_ptr<Model> make_two_phase_d3q19_float(const CaseSpec& c, const Conversion& v) {
-  return std::make_unique<TwoPhaseModel<lbm::D3Q19, float>>(c, v);
+  return std::make_unique<TwoPhaseModel<lbm::D3Q15, lbm::D3Q19, float>>(c, v);
 }
 }  // namespace leap::drivers

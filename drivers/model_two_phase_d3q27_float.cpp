@@ -3,6 +3,6 @@
 
 namespace leap::drivers {
 std::unique_ptr<Model> make_two_phase_d3q27_float(const CaseSpec& c, const Conversion& v) {
-  return std::make_unique<TwoPhaseModel<lbm::D3Q27, float>>(c, v);
+  return std::make_unique<TwoPhaseModel<lbm::D3Q15, lbm::D3Q27, float>>(c, v);
 }
 }  // namespace leap::drivers
