@@ -154,27 +154,21 @@ class AllenCahn {
   static std::vector<Ghost> make_ghost_map(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& prm) {
     std::vector<Ghost> map;
     const int n[3] = {b.nx, b.ny, b.nz};
-    for (int z = -1; z <= b.nz; ++z)
-      for (int y = -1; y <= b.ny; ++y)
-        for (int x = -1; x <= b.nx; ++x) {
-          int p[3] = {x, y, z};
-          bool ghost = false;
-          double shift = 0;
-          for (int a = 0; a < 3; ++a) {
-            if (p[a] >= 0 && p[a] < n[a]) continue;
-            ghost = true;
-            const int face = 2 * a + (p[a] < 0 ? 0 : 1);
-            const lbm::FaceType t = faces[std::size_t(face)].type;
-            const bool periodic = t == lbm::FaceType::periodic;
-            if (t == lbm::FaceType::no_slip || t == lbm::FaceType::moving_wall) {
-              const double c = std::cos(prm.contact_angle[std::size_t(face)]);
-              if (std::abs(c) > 1e-12) shift += c;  // 90 degrees: exactly a copy
-            }
-            p[a] = periodic ? (p[a] + n[a]) % n[a] : (p[a] < 0 ? 0 : n[a] - 1);
-          }
-          if (ghost) map.push_back({b.index(x, y, z), b.index(p[0], p[1], p[2]), shift == 0 ? 1.0 : std::exp(-4.0 * shift / prm.width)});
-          if (!ghost && x == 0 && b.nx > 1) x = b.nx - 2;  // skip the interior of the row
+    lbm::for_each_ghost(b, [&](int x, int y, int z) {
+      int p[3] = {x, y, z};
+      double shift = 0;
+      for (int a = 0; a < 3; ++a) {
+        if (p[a] >= 0 && p[a] < n[a]) continue;
+        const int face = 2 * a + (p[a] < 0 ? 0 : 1);
+        const lbm::FaceType t = faces[std::size_t(face)].type;
+        if (t == lbm::FaceType::no_slip || t == lbm::FaceType::moving_wall) {
+          const double c = std::cos(prm.contact_angle[std::size_t(face)]);
+          if (std::abs(c) > 1e-12) shift += c;  // 90 degrees: exactly a copy
         }
+        p[a] = t == lbm::FaceType::periodic ? (p[a] + n[a]) % n[a] : (p[a] < 0 ? 0 : n[a] - 1);
+      }
+      map.push_back({b.index(x, y, z), b.index(p[0], p[1], p[2]), shift == 0 ? 1.0 : std::exp(-4.0 * shift / prm.width)});
+    });
     return map;
   }
 

@@ -216,36 +216,27 @@ class TwoPhase {
   static std::vector<VelocityGhost> make_velocity_ghosts(const lbm::Block& b, const lbm::Faces& faces) {
     std::vector<VelocityGhost> map;
     const int n[3] = {b.nx, b.ny, b.nz};
-    for (int z = -1; z <= b.nz; ++z)
-      for (int y = -1; y <= b.ny; ++y)
-        for (int x = -1; x <= b.nx; ++x) {
-          int q[3] = {x, y, z};
-          VelocityGhost g{b.index(x, y, z), 0, {1, 1, 1}, {0, 0, 0}};
-          bool ghost = false;
-          for (int a = 0; a < 3; ++a) {
-            if (q[a] >= 0 && q[a] < n[a]) continue;
-            ghost = true;
-            const lbm::Face& f = faces[std::size_t(2 * a + (q[a] < 0 ? 0 : 1))];
-            if (f.type == lbm::FaceType::periodic) {
-              q[a] = (q[a] + n[a]) % n[a];
-              continue;
-            }
-            q[a] = q[a] < 0 ? 0 : n[a] - 1;
-            for (int c = 0; c < 3; ++c) {  // compose u -> m' u + o' after the faces already crossed
-              double mc = 1, oc = 0;
-              if (f.type == lbm::FaceType::free_slip) mc = c == a ? -1 : 1;
-              else { mc = -1; oc = 2 * f.velocity[std::size_t(c)]; }
-              g.m[c] *= mc;
-              g.o[c] = mc * g.o[c] + oc;
-            }
-          }
-          if (!ghost) {
-            if (x == 0 && b.nx > 1) x = b.nx - 2;  // skip the interior of the row
-            continue;
-          }
-          g.source = b.index(q[0], q[1], q[2]);
-          map.push_back(g);
+    lbm::for_each_ghost(b, [&](int x, int y, int z) {
+      int q[3] = {x, y, z};
+      VelocityGhost g{b.index(x, y, z), 0, {1, 1, 1}, {0, 0, 0}};
+      for (int a = 0; a < 3; ++a) {
+        if (q[a] >= 0 && q[a] < n[a]) continue;
+        const lbm::Face& f = faces[std::size_t(2 * a + (q[a] < 0 ? 0 : 1))];
+        if (f.type == lbm::FaceType::periodic) {
+          q[a] = (q[a] + n[a]) % n[a];
+          continue;
         }
+        q[a] = q[a] < 0 ? 0 : n[a] - 1;
+        for (int c = 0; c < 3; ++c) {  // compose u -> m' u + o' after the faces already crossed
+          const bool mirror = f.type == lbm::FaceType::free_slip;
+          const double mc = mirror ? (c == a ? -1.0 : 1.0) : -1.0, oc = mirror ? 0.0 : 2 * f.velocity[std::size_t(c)];
+          g.m[c] *= mc;
+          g.o[c] = mc * g.o[c] + oc;
+        }
+      }
+      g.source = b.index(q[0], q[1], q[2]);
+      map.push_back(g);
+    });
     return map;
   }
 

@@ -26,4 +26,20 @@ struct Block {
   }
 };
 
+// Calls f(x, y, z) for every ghost cell of the block (coordinates -1 or n on at least one axis),
+// z slowest; interior runs of a row are skipped.
+template <class F>
+void for_each_ghost(const Block& b, F&& f) {
+  for (int z = -1; z <= b.nz; ++z)
+    for (int y = -1; y <= b.ny; ++y)
+      for (int x = -1; x <= b.nx; ++x) {
+        const bool interior = x >= 0 && x < b.nx && y >= 0 && y < b.ny && z >= 0 && z < b.nz;
+        if (interior) {
+          if (x == 0 && b.nx > 1) x = b.nx - 2;  // jump to the last interior cell of the row
+          continue;
+        }
+        f(x, y, z);
+      }
+}
+
 }  // namespace leap::lbm

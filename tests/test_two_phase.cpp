@@ -38,14 +38,14 @@ TwoPhaseParams water_air() {
 }
 }  // namespace
 
-TEST(TwoPhase, PhaseMassIsConservedToRoundOffInAClosedBox) {
+// A drop of radius R in a closed box with gravity: 201 steps change the phase mass by round-off only.
+template <class Dh>
+void expect_phase_mass_conserved(const TwoPhaseParams& p, double R) {
   const int n = 20;
   lbm::Faces faces{};
   for (auto& f : faces) f.type = lbm::FaceType::no_slip;
-  TwoPhaseParams p = water_air();
-  p.gravity = {0, -1e-5, 0};
-  Solver s({n, n, n}, faces, p);
-  const auto phi = drop_phi(n, 5, 4);
+  TwoPhase<Dh, lbm::D3Q27, double> s({n, n, n}, faces, p);
+  const auto phi = drop_phi(n, R, 4);
   const std::vector<double> zero(phi.size(), 0.0);
   s.initialize(phi, zero, zero, zero, zero);
   const double m0 = s.phase().total();
@@ -53,24 +53,21 @@ TEST(TwoPhase, PhaseMassIsConservedToRoundOffInAClosedBox) {
   EXPECT_NEAR(s.phase().total(), m0, 1e-12 * m0);
 }
 
+TEST(TwoPhase, PhaseMassIsConservedToRoundOffInAClosedBox) {
+  TwoPhaseParams p = water_air();
+  p.gravity = {0, -1e-5, 0};
+  expect_phase_mass_conserved<lbm::D3Q15>(p, 5);
+}
+
 // The same with the D3Q27 phase field ([interface] lattice = "D3Q27") and Vreman LES, walls with
 // contact angles of 60 and 120 degrees: wetting ghosts do not change the conservation.
 TEST(TwoPhase, PhaseMassIsConservedWithTheD3Q27PhaseFieldLesAndWetting) {
-  const int n = 20;
-  lbm::Faces faces{};
-  for (auto& f : faces) f.type = lbm::FaceType::no_slip;
   TwoPhaseParams p = water_air();
   p.gravity = {0, -1e-5, 0};
   p.les = lbm::LesModel::vreman;
   p.phase.contact_angle[2] = M_PI / 3;
   p.phase.contact_angle[3] = 2 * M_PI / 3;
-  TwoPhase<lbm::D3Q27, lbm::D3Q27, double> s({n, n, n}, faces, p);
-  const auto phi = drop_phi(n, 6, 4);
-  const std::vector<double> zero(phi.size(), 0.0);
-  s.initialize(phi, zero, zero, zero, zero);
-  const double m0 = s.phase().total();
-  for (int k = 0; k < 201; ++k) s.step();
-  EXPECT_NEAR(s.phase().total(), m0, 1e-12 * m0);
+  expect_phase_mass_conserved<lbm::D3Q27>(p, 6);
 }
 
 // Laplace law in 3D, Delta p = 2 sigma / R. At R = 8 cells (W = 4) the diffuse interface costs a

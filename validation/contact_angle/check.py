@@ -99,12 +99,12 @@ def main():
                     "< %g" % TOL_STEADY, "this check", drift < TOL_STEADY)
         res.report("contact_angle %g deg run time" % theta, float(summary["wall_time_s"]), note="s wall")
         phi = snaps[-1]["phase"][0]
-        line = ax_s.contour(np.arange(phi.shape[1]) + 0.5, np.arange(phi.shape[0]) + 0.5, phi, [0.5])
-        col = line.collections[0].get_edgecolor()[0] if hasattr(line, "collections") else None
+        col = "C%d" % ANGLES.index(theta)
+        ax_s.contour(np.arange(phi.shape[1]) + 0.5, np.arange(phi.shape[0]) + 0.5, phi, [0.5], colors=[col])
         s = np.linspace(0, 2 * np.pi, 400)
-        ax_s.plot(xc + R * np.cos(s), yc + R * np.sin(s), ":", color=col, lw=0.8)
+        ax_s.plot(xc + R * np.cos(s), yc + R * np.sin(s), ":", color="k", lw=0.8)
         ax_s.plot([], [], "-", color=col, label="%g deg: %.1f" % (theta, th))
-        ax_t.plot(times, angles, "o-", ms=3, label="imposed %g deg" % theta)
+        ax_t.plot(times, angles, "o-", ms=3, color=col, label="imposed %g deg" % theta)
         ax_t.axhline(theta, color="0.6", lw=0.8)
     ax_s.set(xlim=(0, nx), ylim=(0, g["cells"][1]), aspect="equal", xlabel="x (cells)", ylabel="y (cells)",
              title="phi = 1/2 (solid) and fitted circle (dotted)")
