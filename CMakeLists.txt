@@ -16,6 +16,9 @@ option(LEAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
+# No errno from sqrt and friends: LEAP never reads errno, and a possible errno write keeps GCC from
+# vectorising a kernel that takes a square root (the LES eddy viscosity).
+add_compile_options(-fno-math-errno)
 if(LEAP_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -73,7 +73,8 @@ std::string cpu_model() {
 // A water drop (R = size/4) in air in a periodic box, water/air properties, tau_water = 0.56:
 // the full coupled step (phase field, all forces including gravity, Vreman LES, velocity-based
 // central-moment hydrodynamics).
-std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision) {
+std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision,
+                                     const std::string& les) {
   CaseSpec c;
   c.name = "bench_two_phase";
   c.cells = {size, size, size};
@@ -86,7 +87,7 @@ std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const
   drop.point = {size * c.dx / 2, size * c.dx / 2, size * c.dx / 2};
   drop.radius = size * c.dx / 4;
   tp.shapes = {drop};
-  tp.les_model = "vreman";
+  tp.les_model = les;
   tp.les_constant = 0.07;
   c.two_phase = tp;
   c.acceleration = {0, -9.81, 0};
@@ -168,14 +169,16 @@ int run_bench(const BenchOptions& o) {
         }
   for (int size : coupled ? o.sizes : std::vector<int>{})
     for (const auto& lat : o.lattices)
-      for (const auto& prec : o.precisions) {
-        auto model = two_phase_box(size, lat, prec);
-        for (int t : o.threads) {
-          omp_set_num_threads(t);
-          const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
-          emit("two-phase", "D3Q15+" + lat, prec, "cm+vreman", size, t, steps, el, two_phase_bytes(lat, prec));
+      for (const auto& prec : o.precisions)
+        for (const std::string les : {"vreman", "none"}) {  // the full step, then its cost without LES
+          auto model = two_phase_box(size, lat, prec, les);
+          for (int t : o.threads) {
+            omp_set_num_threads(t);
+            const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
+            emit("two-phase", "D3Q15+" + lat, prec, les == "none" ? "cm" : "cm+vreman", size, t, steps, el,
+                 two_phase_bytes(lat, prec));
+          }
         }
-      }
   if (o.json) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "  " << rows[i] << (i + 1 < rows.size() ? ",\n" : "\n");

@@ -50,7 +50,7 @@ struct PhaseFieldInterface {
   const double* log_rho;
   std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets on the padded block
   double rho_h, rho_l, nu_h, nu_l, beta, kappa;
-  ViscosityInterpolation viscosity;
+  double w_lin, w_mu, w_harm;  // 1 for the chosen interpolation, 0 for the others (no branch in the kernel)
 
   [[gnu::always_inline]] inline lbm::InterfaceCell operator()(std::size_t n) const {
     using S = lbm::D3Q27;
@@ -77,9 +77,7 @@ struct PhaseFieldInterface {
     const double nu_lin = nu_l + p * (nu_h - nu_l);
     const double nu_mu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho;
     const double nu_harm = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
-    c.nu = viscosity == ViscosityInterpolation::linear_nu   ? nu_lin
-           : viscosity == ViscosityInterpolation::linear_mu ? nu_mu
-                                                            : nu_harm;
+    c.nu = w_lin * nu_lin + w_mu * nu_mu + w_harm * nu_harm;
 #pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) {
       c.grad_rho[a] = (rho_h - rho_l) * g[a];
@@ -190,7 +188,10 @@ class TwoPhase {
     const TwoPhaseParams& p = params_;
     const double sigma = p.sigma / sigma_factor_;
     PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
-                              p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width, p.viscosity};
+                              p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width,
+                              p.viscosity == ViscosityInterpolation::linear_nu ? 1.0 : 0.0,
+                              p.viscosity == ViscosityInterpolation::linear_mu ? 1.0 : 0.0,
+                              p.viscosity == ViscosityInterpolation::harmonic_mu ? 1.0 : 0.0};
     for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
     lbm::EddyViscosity<M> les{u_.data(), block_.padded_cells(), {}, p.les_constant};
     for (int a = 0; a < 3; ++a) {

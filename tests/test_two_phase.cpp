@@ -71,7 +71,8 @@ TEST(TwoPhase, PhaseMassIsConservedWithTheD3Q27PhaseFieldLesAndWetting) {
 }
 
 // Laplace law in 3D, Delta p = 2 sigma / R. At R = 8 cells (W = 4) the diffuse interface costs a
-// few percent (measured -3.5%); the 2% requirement of issue 3 applies at R = 32 (validation/laplace).
+// few percent (measured +3.0% with the lattice surface-tension factor, -3.5% without); the 2%
+// requirement of issue 3 applies at R = 32 (validation/laplace).
 TEST(LaplacePressure, SmallDropMatchesTwoSigmaOverRadiusWithinFivePercent) {
   const int n = 32;
   const double R = 8;
@@ -84,7 +85,8 @@ TEST(LaplacePressure, SmallDropMatchesTwoSigmaOverRadiusWithinFivePercent) {
   const auto P = s.pressure();
   const lbm::Block& b = s.block();
   const double dp = P[b.index(n / 2, n / 2, n / 2)] - P[b.index(1, 1, 1)];
-  EXPECT_NEAR(dp / (2 * p.sigma / R), 1.0, 0.05);
+  RecordProperty("laplace_ratio", std::to_string(dp / (2 * p.sigma / R)));
+  EXPECT_NEAR(dp / (2 * p.sigma / R), 1.0, 0.05) << "measured Delta p / (2 sigma / R) = " << dp / (2 * p.sigma / R);
 }
 
 // Two layers between no-slip walls, heavy on top, viscosity ratio 53 and density ratio 833, flat
