@@ -46,7 +46,8 @@ FaceSpec read_face(Section& b, const std::string& key) {
   if (t.has("contact_angle")) {
     if (f.type != lbm::FaceType::no_slip && f.type != lbm::FaceType::moving_wall)
       t.fail("contact_angle", "a contact angle belongs to a wall (no_slip or moving_wall)");
-    // 5..175 degrees: the ghost value of the wetting condition stays in [0, 1] (|a| < 1 for W >= 2).
+    // 5..175 degrees: closer to 0 or 180 the wall is completely wetted or dry and no contact line
+    // forms on a W-wide interface.
     f.contact_angle = t.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
   }
   t.check_unused();

@@ -15,10 +15,7 @@ class SinglePhaseModel final : public Model {
     const Units& u = v.units;
     lbm::SinglePhaseConfig s;
     s.block = {c.cells[0], c.cells[1], c.cells[2]};
-    for (int k = 0; k < 6; ++k) {
-      s.faces[k].type = c.faces[k].type;
-      for (int a = 0; a < 3; ++a) s.faces[k].velocity[a] = u.velocity_to_lattice(c.faces[k].velocity[a]);
-    }
+    s.faces = lattice_faces(c, u);
     s.lattice = c.lattice;
     s.collision = c.collision;
     s.precision = c.precision;
@@ -86,6 +83,15 @@ double shape_distance(const ShapeSpec& s, const std::array<double, 3>& x) {
 }
 
 }  // namespace
+
+lbm::Faces lattice_faces(const CaseSpec& c, const Units& u) {
+  lbm::Faces f;
+  for (int k = 0; k < 6; ++k) {
+    f[k].type = c.faces[k].type;
+    for (int a = 0; a < 3; ++a) f[k].velocity[a] = u.velocity_to_lattice(c.faces[k].velocity[a]);
+  }
+  return f;
+}
 
 double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x) {
   double d = -std::numeric_limits<double>::infinity();

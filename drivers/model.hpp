@@ -22,6 +22,9 @@ class Model {
 
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v);
 
+// The case's six faces in lattice units (types, and wall velocities converted with u).
+lbm::Faces lattice_faces(const CaseSpec& c, const Units& u);
+
 // Signed distance (m, positive inside the water) of the initial water region at x.
 double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x);
 

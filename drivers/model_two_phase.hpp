@@ -14,7 +14,7 @@ class TwoPhaseModel final : public Model {
  public:
   using Solver = freesurface::TwoPhase<Dh, Dg, T>;
 
-  TwoPhaseModel(const CaseSpec& c, const Conversion& v) : solver_(block(c), faces(c, v), params(c, v)) {
+  TwoPhaseModel(const CaseSpec& c, const Conversion& v) : solver_(block(c), lattice_faces(c, v.units), params(c, v)) {
     const TwoPhaseSpec& tp = *c.two_phase;
     const Units& u = v.units;
     lbm::FlowField f;
@@ -52,9 +52,8 @@ class TwoPhaseModel final : public Model {
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t n = b.index(x, y, z), k = out.index(x, y, z);
-          const double ph = phi[n], pc = std::min(std::max(ph, 0.0), 1.0);
-          out.phi[k] = ph;
-          out.rho[k] = prm.rho_light + pc * (prm.rho_heavy - prm.rho_light);
+          out.phi[k] = phi[n];
+          out.rho[k] = prm.density(phi[n]);
           out.ux[k] = u[n];
           out.uy[k] = u[cells + n];
           out.uz[k] = u[2 * cells + n];
@@ -78,7 +77,7 @@ class TwoPhaseModel final : public Model {
     const double g = v.units.acceleration_to_lattice(c.acceleration[axis]);
     const int n[3] = {c.cells[0], c.cells[1], c.cells[2]};
     const int len = n[axis], step = g < 0 ? -1 : 1, first = g < 0 ? len - 1 : 0;
-    auto rho = [&](std::size_t k) { return v.rho_light_lattice + std::clamp(phi[k], 0.0, 1.0) * (1.0 - v.rho_light_lattice); };
+    auto rho = [&](std::size_t k) { return freesurface::mixture_density(phi[k], 1.0, v.rho_light_lattice); };
     const int u0 = (axis + 1) % 3, u1 = (axis + 2) % 3;
     for (int i = 0; i < n[u0]; ++i)
       for (int j = 0; j < n[u1]; ++j) {
@@ -98,14 +97,6 @@ class TwoPhaseModel final : public Model {
   }
 
   static lbm::Block block(const CaseSpec& c) { return {c.cells[0], c.cells[1], c.cells[2]}; }
-  static lbm::Faces faces(const CaseSpec& c, const Conversion& v) {
-    lbm::Faces f;
-    for (int k = 0; k < 6; ++k) {
-      f[k].type = c.faces[k].type;
-      for (int a = 0; a < 3; ++a) f[k].velocity[a] = v.units.velocity_to_lattice(c.faces[k].velocity[a]);
-    }
-    return f;
-  }
   static freesurface::TwoPhaseParams params(const CaseSpec& c, const Conversion& v) {
     const TwoPhaseSpec& tp = *c.two_phase;
     freesurface::TwoPhaseParams p;

@@ -62,8 +62,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   };
 
   auto model = make_model(c, conv);
-  lbm::Faces faces;
-  for (int k = 0; k < 6; ++k) faces[k].type = c.faces[k].type;
+  const lbm::Faces faces = lattice_faces(c, u);
   auto measure = [&](const lbm::FlowField& f) {
     Diagnostics d = diagnose(f, u, faces);
     for (int a = 0; a < 3; ++a) d.water_centroid[a] += c.origin[a];

@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include "lbm/boundary.hpp"
@@ -52,10 +51,8 @@ template <class D, class T>
 class AllenCahn {
  public:
   AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
-      : block_(b), faces_(faces), params_(p), h_(b), links_(make_links(b, faces)),
-        ghosts_(make_ghost_map(b, faces, p)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {
-    for (int i = 0; i < 27; ++i) off27_[std::size_t(i)] = b.offset(lbm::D3Q27::c[i]);
-  }
+      : block_(b), params_(p), h_(b), links_(make_links(b, faces)), ghosts_(make_ghost_map(b, faces, p)),
+        off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {}
 
   const lbm::Block& block() const { return block_; }
   // phi on the padded block (ghost values are boundary images).
@@ -194,10 +191,7 @@ class AllenCahn {
           double g[3] = {0, 0, 0};
           lbm::static_for<S::Q>([&](auto I) __attribute__((always_inline)) {
             constexpr int i = I;
-            const double v = 3.0 * S::w[i] * phi_[std::size_t(std::ptrdiff_t(c) + off27_[i])];
-            lbm::accumulate<S::c[i][0]>(g[0], v);
-            lbm::accumulate<S::c[i][1]>(g[1], v);
-            lbm::accumulate<S::c[i][2]>(g[2], v);
+            lbm::accumulate_gradient<S, i>(g, phi_[std::size_t(std::ptrdiff_t(c) + off27_[i])]);
           });
           const double mag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
           const double inv = mag > 1e-8 ? 1.0 / mag : 0.0;  // DESIGN 2: guard |grad phi| < 1e-8
@@ -206,12 +200,11 @@ class AllenCahn {
   }
 
   lbm::Block block_;
-  lbm::Faces faces_;
   PhaseFieldParams params_;
   lbm::Populations<D, T> h_;
   lbm::BoundaryLinks links_;
   std::vector<Ghost> ghosts_;
-  std::array<std::ptrdiff_t, 27> off27_{};
+  std::array<std::ptrdiff_t, 27> off27_;
   std::vector<double> phi_, normal_;
 };
 

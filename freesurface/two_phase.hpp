@@ -22,6 +22,11 @@ namespace leap::freesurface {
 // interpolates the dynamic viscosity.
 enum class ViscosityInterpolation { linear_nu, linear_mu, harmonic_mu };
 
+// rho(phi) with phi clamped to [0, 1] (phi leaves [0, 1] by round-off of the transport only).
+inline double mixture_density(double phi, double rho_heavy, double rho_light) {
+  return rho_light + std::clamp(phi, 0.0, 1.0) * (rho_heavy - rho_light);
+}
+
 struct TwoPhaseParams {
   double rho_heavy = 1.0, rho_light = 1.0 / 833;  // lattice densities (phi = 1, phi = 0)
   double nu_heavy = 0.01, nu_light = 0.01;         // lattice kinematic viscosities
@@ -33,6 +38,8 @@ struct TwoPhaseParams {
   ViscosityInterpolation viscosity = ViscosityInterpolation::harmonic_mu;
   lbm::LesModel les = lbm::LesModel::none;
   double les_constant = 0.07;  // Vreman c, or Smagorinsky C_s
+
+  double density(double phi) const { return mixture_density(phi, rho_heavy, rho_light); }
 };
 
 // Interface policy for lbm::VelocityBasedCollision: everything the hydrodynamics needs from phi.
@@ -43,8 +50,9 @@ struct TwoPhaseParams {
 // harmonic viscosity): L2 error 19.5% with grad(rho), 3.1% with rho grad(ln rho). The pressure
 // force keeps (rho+ - rho-) grad(phi), the stencil of the surface-tension force, so that a static
 // drop stays balanced.
-// The interpolation is a run-time choice: all three are a few operations per cell next to the
-// collision, and one kernel per choice would triple the instantiations.
+// The interpolation is a run-time choice made by 0/1 weights, not a branch: one kernel per choice
+// would triple the instantiations, and a three-way select in the kernel cost 2.9x in speed
+// (it kept GCC from vectorising); all three are a few operations per cell next to the collision.
 struct PhaseFieldInterface {
   const double* phi;
   const double* log_rho;
@@ -60,13 +68,8 @@ struct PhaseFieldInterface {
       constexpr int i = I;
       if constexpr (i > 0) {
         const double v = phi[std::size_t(std::ptrdiff_t(n) + off[i])];
-        lbm::accumulate<S::c[i][0]>(g[0], 3.0 * S::w[i] * v);
-        lbm::accumulate<S::c[i][1]>(g[1], 3.0 * S::w[i] * v);
-        lbm::accumulate<S::c[i][2]>(g[2], 3.0 * S::w[i] * v);
-        const double lr = log_rho[std::size_t(std::ptrdiff_t(n) + off[i])];
-        lbm::accumulate<S::c[i][0]>(gl[0], 3.0 * S::w[i] * lr);
-        lbm::accumulate<S::c[i][1]>(gl[1], 3.0 * S::w[i] * lr);
-        lbm::accumulate<S::c[i][2]>(gl[2], 3.0 * S::w[i] * lr);
+        lbm::accumulate_gradient<S, i>(g, v);
+        lbm::accumulate_gradient<S, i>(gl, log_rho[std::size_t(std::ptrdiff_t(n) + off[i])]);
         lap += 6.0 * S::w[i] * (v - pc);  // isotropic Laplacian, 2 / c_s^2 sum w_i (phi_i - phi)
       }
     });
@@ -112,7 +115,8 @@ class TwoPhase {
       : block_(b), params_(p), phase_(b, faces, p.phase), g_(b),
         links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
         u_next_(3 * b.padded_cells(), 0.0), log_rho_(b.padded_cells(), 0.0),
-        velocity_ghosts_(make_velocity_ghosts(b, faces)), sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {}
+        velocity_ghosts_(make_velocity_ghosts(b, faces)), off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)),
+        sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {}
 
   const lbm::Block& block() const { return block_; }
   const AllenCahn<Dh, T>& phase() const { return phase_; }
@@ -173,10 +177,7 @@ class TwoPhase {
   std::vector<double> pressure() {
     std::vector<double> p = pressure_star();
     const auto& phi = phase_.phi();
-    for (std::size_t n = 0; n < p.size(); ++n) {
-      const double f = std::clamp(phi[n], 0.0, 1.0);
-      p[n] *= (params_.rho_light + f * (params_.rho_heavy - params_.rho_light)) * Dg::cs2;
-    }
+    for (std::size_t n = 0; n < p.size(); ++n) p[n] *= params_.density(phi[n]) * Dg::cs2;
     return p;
   }
 
@@ -187,12 +188,11 @@ class TwoPhase {
   void hydrodynamics() {
     const TwoPhaseParams& p = params_;
     const double sigma = p.sigma / sigma_factor_;
-    PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), {}, p.rho_heavy, p.rho_light, p.nu_heavy,
+    const PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), off27_, p.rho_heavy, p.rho_light, p.nu_heavy,
                               p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width,
                               p.viscosity == ViscosityInterpolation::linear_nu ? 1.0 : 0.0,
                               p.viscosity == ViscosityInterpolation::linear_mu ? 1.0 : 0.0,
                               p.viscosity == ViscosityInterpolation::harmonic_mu ? 1.0 : 0.0};
-    for (int i = 0; i < 27; ++i) iface.off[std::size_t(i)] = block_.offset(lbm::D3Q27::c[i]);
     lbm::EddyViscosity<M> les{u_.data(), block_.padded_cells(), {}, p.les_constant};
     for (int a = 0; a < 3; ++a) {
       lbm::Vel e{0, 0, 0};
@@ -250,11 +250,9 @@ class TwoPhase {
   // ln rho(phi) on the padded block (ghosts included: phi's ghosts are already boundary images).
   void update_log_density() {
     const auto& phi = phase_.phi();
-    const double rl = params_.rho_light, rh = params_.rho_heavy;
     const std::ptrdiff_t n = std::ptrdiff_t(phi.size());
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-      log_rho_[std::size_t(k)] = std::log(rl + std::min(std::max(phi[std::size_t(k)], 0.0), 1.0) * (rh - rl));
+    for (std::ptrdiff_t k = 0; k < n; ++k) log_rho_[std::size_t(k)] = std::log(params_.density(phi[std::size_t(k)]));
   }
 
   lbm::Block block_;
@@ -264,6 +262,7 @@ class TwoPhase {
   lbm::BoundaryLinks links_;
   std::vector<double> u_, u_next_, log_rho_;
   std::vector<VelocityGhost> velocity_ghosts_;
+  std::array<std::ptrdiff_t, 27> off27_;  // D3Q27 neighbour offsets of the interface stencils
   double sigma_factor_;
   long steps_ = 0;
 };

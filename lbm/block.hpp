@@ -26,6 +26,14 @@ struct Block {
   }
 };
 
+// Offsets on the padded block of the neighbours along the velocities of lattice D.
+template <class D>
+std::array<std::ptrdiff_t, D::Q> neighbour_offsets(const Block& b) {
+  std::array<std::ptrdiff_t, D::Q> off{};
+  for (int i = 0; i < D::Q; ++i) off[std::size_t(i)] = b.offset(D::c[std::size_t(i)]);
+  return off;
+}
+
 // Calls f(x, y, z) for every ghost cell of the block (coordinates -1 or n on at least one axis),
 // z slowest; interior runs of a row are skipped.
 template <class F>

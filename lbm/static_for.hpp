@@ -46,6 +46,15 @@ template <int C, class T>
   if constexpr (C != 0) acc += times<C>(x);
 }
 
+// Adds the term of direction i to the isotropic gradient g = 3 sum_i w_i c_i v_i of lattice S.
+template <class S, int i, class A>
+[[gnu::always_inline]] inline void accumulate_gradient(A (&g)[3], A v) {
+  const A s = A(3.0 * S::w[i]) * v;
+  accumulate<S::c[i][0]>(g[0], s);
+  accumulate<S::c[i][1]>(g[1], s);
+  accumulate<S::c[i][2]>(g[2], s);
+}
+
 // Moments of order 0, 1 and 2 of Q populations, accumulated in A: m0 = sum f, j = sum c f,
 // P = sum c c f as (xx, yy, zz, xy, xz, yz).
 template <class D, class A, class T>

@@ -119,6 +119,19 @@ def cell_centres(n, dx, origin=0.0):
     return origin + (np.arange(n) + 0.5) * dx
 
 
+def half_crossings(values, coords, direction=None):
+    """Coordinates where a sampled phase field crosses 1/2, by linear interpolation between neighbouring samples.
+
+    direction: None for every crossing, "down" for those from >= 1/2 to < 1/2 as the coordinate grows.
+    """
+    a = np.asarray(values, float) - 0.5
+    if direction == "down":
+        j = np.nonzero((a[:-1] >= 0) & (a[1:] < 0))[0]
+    else:
+        j = np.nonzero(a[:-1] * a[1:] < 0)[0]
+    return coords[j] + a[j] / (a[j] - a[j + 1]) * (coords[j + 1] - coords[j])
+
+
 def convergence_order(ns, errors):
     """(order from the finest pair, least-squares slope of -log e against log N)."""
     ns, errors = np.asarray(ns, float), np.asarray(errors, float)

@@ -75,9 +75,7 @@ def interface_heights(phi, dx, y0):
     y = y0 + (np.arange(ny) + 0.5) * dx
     h = np.empty(nx)
     for i in range(nx):
-        c = phi[:, i]
-        j = np.nonzero((c[:-1] >= 0.5) & (c[1:] < 0.5))[0][-1]  # the contour nearest the top of the water
-        h[i] = y[j] + (c[j] - 0.5) / (c[j] - c[j + 1]) * dx
+        h[i] = common.half_crossings(phi[:, i], y, "down")[-1]  # the contour nearest the top of the water
     return h
 
 

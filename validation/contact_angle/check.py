@@ -39,17 +39,10 @@ NU_W = 1.0e-6        # m^2/s, water (case.toml)
 
 def contour_points(phi):
     """Points (x, y) in cells where phi crosses 1/2, by linear interpolation along rows and columns."""
-    pts = []
     ny, nx = phi.shape
-    a = phi - 0.5
-    for j in range(ny):
-        r = a[j]
-        k = np.nonzero(r[:-1] * r[1:] < 0)[0]
-        pts += [(i + 0.5 + r[i] / (r[i] - r[i + 1]), j + 0.5) for i in k]
-    for i in range(nx):
-        c = a[:, i]
-        k = np.nonzero(c[:-1] * c[1:] < 0)[0]
-        pts += [(i + 0.5, j + 0.5 + c[j] / (c[j] - c[j + 1])) for j in k]
+    xs, ys = np.arange(nx) + 0.5, np.arange(ny) + 0.5
+    pts = [(x, ys[j]) for j in range(ny) for x in common.half_crossings(phi[j], xs)]
+    pts += [(xs[i], y) for i in range(nx) for y in common.half_crossings(phi[:, i], ys)]
     return np.array(pts)
 
 

@@ -67,12 +67,6 @@ def read_reference():
             {k: np.array([float(r[k]) for r in rows]) for k in ("t_star", "y_over_L")})
 
 
-def crossings(col, y):
-    """Heights where phi crosses 1/2 along a column (linear interpolation between cell centres)."""
-    j = np.nonzero((col[:-1] - 0.5) * (col[1:] - 0.5) < 0)[0]
-    return y[j] + (col[j] - 0.5) / (col[j] - col[j + 1]) * (y[1] - y[0])
-
-
 def positions(out_dir, L):
     """t, bubble and spike positions (y - 2L)/L from every snapshot."""
     t, bub, spk = [], [], []
@@ -81,7 +75,7 @@ def positions(out_dir, L):
         phi = s["phase"][0]
         ny, nx = phi.shape
         y = (np.arange(ny) + 0.5) * s["dx"]
-        cb, cs = crossings(phi[:, 0], y), crossings(phi[:, nx // 2], y)
+        cb, cs = common.half_crossings(phi[:, 0], y), common.half_crossings(phi[:, nx // 2], y)
         t.append(s["time"])
         bub.append((cb.max() - 2 * L) / L if cb.size else np.nan)
         spk.append((cs.min() - 2 * L) / L if cs.size else np.nan)
