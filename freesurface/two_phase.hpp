@@ -43,19 +43,17 @@ struct TwoPhaseParams {
 };
 
 // Interface policy for lbm::VelocityBasedCollision: everything the hydrodynamics needs from phi.
-// In the viscous force grad(rho) = rho grad(ln rho): on the light side of a W = 4 interface rho changes by a factor e
-// per cell, where a central difference of rho itself is 17% off (sinh 1) and the viscous force
-// F_mu, which dominates there at density ratio 833, inherits the error; the difference of ln rho
-// is exact for that exponential tail. Measured on layered Poiseuille flow (833/53, 64 cells,
-// harmonic viscosity): L2 error 19.5% with grad(rho), 3.1% with rho grad(ln rho). The pressure
-// force keeps (rho+ - rho-) grad(phi), the stencil of the surface-tension force, so that a static
-// drop stays balanced.
-// The interpolation is a run-time choice made by 0/1 weights, not a branch: one kernel per choice
-// would triple the instantiations, and a three-way select in the kernel cost 2.9x in speed
+// rho_flux = rho + lap(rho) / 4 (velocity_based.hpp) with the isotropic Laplacian of phi, floored
+// at the light density (a lone heavy cell could give a negative value on D3Q27). The gradient of rho
+// is the central one of the pressure and surface-tension forces. (An earlier version took
+// rho grad(ln rho) in F_mu to offset the missing rho_flux; with rho_flux the plain difference is the
+// consistent one.) The pressure force keeps (rho+ - rho-) grad(phi), the stencil of the
+// surface-tension force, so that a static drop stays balanced.
+// The viscosity interpolation is a run-time choice made by 0/1 weights, not a branch: one kernel per
+// choice would triple the instantiations, and a three-way select in the kernel cost 2.9x in speed
 // (it kept GCC from vectorising); all three are a few operations per cell next to the collision.
 struct PhaseFieldInterface {
   const double* phi;
-  const double* log_rho;
   std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets on the padded block
   double rho_h, rho_l, nu_h, nu_l, beta, kappa;
   double w_lin, w_mu, w_harm;  // 1 for the chosen interpolation, 0 for the others (no branch in the kernel)
@@ -63,13 +61,12 @@ struct PhaseFieldInterface {
   [[gnu::always_inline]] inline lbm::InterfaceCell operator()(std::size_t n) const {
     using S = lbm::D3Q27;
     const double pc = phi[n];
-    double g[3] = {0, 0, 0}, gl[3] = {0, 0, 0}, lap = 0;
+    double g[3] = {0, 0, 0}, lap = 0;
     lbm::static_for<27>([&](auto I) __attribute__((always_inline)) {
       constexpr int i = I;
       if constexpr (i > 0) {
         const double v = phi[std::size_t(std::ptrdiff_t(n) + off[i])];
         lbm::accumulate_gradient<S, i>(g, v);
-        lbm::accumulate_gradient<S, i>(gl, log_rho[std::size_t(std::ptrdiff_t(n) + off[i])]);
         lap += 6.0 * S::w[i] * (v - pc);  // isotropic Laplacian, 2 / c_s^2 sum w_i (phi_i - phi)
       }
     });
@@ -77,6 +74,7 @@ struct PhaseFieldInterface {
     const double mu = 4.0 * beta * p * (p - 1.0) * (p - 0.5) - kappa * lap;
     lbm::InterfaceCell c;
     c.rho = rho_l + p * (rho_h - rho_l);
+    c.rho_flux = std::max(c.rho + 0.25 * (rho_h - rho_l) * lap, rho_l);
     const double nu_lin = nu_l + p * (nu_h - nu_l);
     const double nu_mu = (nu_l * rho_l + p * (nu_h * rho_h - nu_l * rho_l)) / c.rho;
     const double nu_harm = 1.0 / (c.rho * (p / (nu_h * rho_h) + (1.0 - p) / (nu_l * rho_l)));
@@ -84,7 +82,6 @@ struct PhaseFieldInterface {
 #pragma GCC unroll 3
     for (int a = 0; a < 3; ++a) {
       c.grad_rho[a] = (rho_h - rho_l) * g[a];
-      c.grad_rho_visc[a] = c.rho * gl[a];
       c.force[a] = mu * g[a];
     }
     return c;
@@ -114,7 +111,7 @@ class TwoPhase {
   TwoPhase(const lbm::Block& b, const lbm::Faces& faces, const TwoPhaseParams& p)
       : block_(b), params_(p), phase_(b, faces, p.phase), g_(b),
         links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
-        u_next_(3 * b.padded_cells(), 0.0), log_rho_(b.padded_cells(), 0.0),
+        u_next_(3 * b.padded_cells(), 0.0),
         velocity_ghosts_(make_velocity_ghosts(b, faces)), off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)),
         sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {}
 
@@ -146,7 +143,6 @@ class TwoPhase {
 
   void step() {
     phase_.step(u_);
-    update_log_density();
     switch (params_.les) {
       case lbm::LesModel::none: hydrodynamics<lbm::LesModel::none>(); break;
       case lbm::LesModel::vreman: hydrodynamics<lbm::LesModel::vreman>(); break;
@@ -188,7 +184,7 @@ class TwoPhase {
   void hydrodynamics() {
     const TwoPhaseParams& p = params_;
     const double sigma = p.sigma / sigma_factor_;
-    const PhaseFieldInterface iface{phase_.phi().data(), log_rho_.data(), off27_, p.rho_heavy, p.rho_light, p.nu_heavy,
+    const PhaseFieldInterface iface{phase_.phi().data(), off27_, p.rho_heavy, p.rho_light, p.nu_heavy,
                               p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width,
                               p.viscosity == ViscosityInterpolation::linear_nu ? 1.0 : 0.0,
                               p.viscosity == ViscosityInterpolation::linear_mu ? 1.0 : 0.0,
@@ -247,20 +243,12 @@ class TwoPhase {
       for (int a = 0; a < 3; ++a) u_[a * cells + g.ghost] = g.m[a] * u_[a * cells + g.source] + g.o[a];
   }
 
-  // ln rho(phi) on the padded block (ghosts included: phi's ghosts are already boundary images).
-  void update_log_density() {
-    const auto& phi = phase_.phi();
-    const std::ptrdiff_t n = std::ptrdiff_t(phi.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) log_rho_[std::size_t(k)] = std::log(params_.density(phi[std::size_t(k)]));
-  }
-
   lbm::Block block_;
   TwoPhaseParams params_;
   AllenCahn<Dh, T> phase_;
   lbm::Populations<Dg, T> g_;
   lbm::BoundaryLinks links_;
-  std::vector<double> u_, u_next_, log_rho_;
+  std::vector<double> u_, u_next_;
   std::vector<VelocityGhost> velocity_ghosts_;
   std::array<std::ptrdiff_t, 27> off27_;  // D3Q27 neighbour offsets of the interface stencils
   double sigma_factor_;

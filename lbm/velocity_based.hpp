@@ -5,6 +5,19 @@
 //   F = F_interface + F_p + F_mu + rho g,  F_p = -p* c_s^2 grad(rho),
 //   F_mu = -((tau - 1/2)/tau) [sum c_i c_i (g_i - g_i^eq)] . grad(rho)   (local viscous force),
 // u and F_mu depend on each other: two fixed-point iterations from the last step's u.
+// The acceleration is (F_interface + F_p + rho g) / rho + (F_mu + F_drive) / rho_flux. Why rho_flux:
+// in a steady flow the collision's momentum flux through a cell face carries half of the cell's
+// acceleration besides its stress (1D, exactly: flux = sigma_j -/+ a_j / 2, as the third-order
+// moments absorb the forcing). Weighting each face flux with the face density (rho_j + rho_k) / 2,
+// so that the viscous stress is conserved as div(mu S) is, gives rho_flux a_j = F_mu + F_drive with
+// rho_flux the mean of the two face densities, rho + lap(rho) / 4, and F_mu = sigma . grad(rho) by
+// central differences. Dividing by rho instead leaves F_drive / rho (833 times larger in air than
+// in water) unsmoothed where the collision smooths it over [1, 2, 1] / 4: layered Poiseuille flow
+// at density ratio 833 then stayed 3.8% from the exact diffuse-interface profile at 64 and 128
+// cells; with rho_flux it is within 0.1% of it (0.87% from the sharp profile at 128 cells, M = 53).
+// The forces that a static pressure balances (surface tension, F_p, gravity) keep rho: with
+// rho_flux there as well the quick Rayleigh-Taylor case left the phi bounds at t* = 1.2 and the
+// ratio-829 capillary wave was 2.5 points further off (35.0% against 32.5% at lambda = 64).
 // Collision: g - p* w_i is a population of unit density moving with u, so the central-moment
 // operator of central_moment.hpp collides it with the acceleration F / rho and p* w_i is added
 // back; the pressure then obeys d(p*)/dt + div(u) = 0 (artificial compressibility).
@@ -25,8 +38,8 @@ namespace leap::lbm {
 
 struct InterfaceCell {
   double rho;           // local density (lattice units)
-  double grad_rho[3];       // in the pressure force, with the same stencil as the interface force
-  double grad_rho_visc[3];  // in the viscous force (may use a stencil suited to steep rho)
+  double rho_flux;      // density that divides the viscous and driving forces (see below)
+  double grad_rho[3];   // in the pressure and viscous forces, with the same stencil as the interface force
   double force[3];      // interface force density (surface tension), lattice units
   double nu;            // local kinematic viscosity (lattice units)
 };
@@ -49,22 +62,24 @@ struct VelocityBasedCollision {
     const double P[3][3] = {{m2[0], m2[3], m2[4]}, {m2[3], m2[1], m2[5]}, {m2[4], m2[5], m2[2]}};
     const double tau = 0.5 + 3.0 * (ic.nu + turbulence(n)), visc = (tau - 0.5) / tau, cs2 = D::cs2;
     double v[3] = {u_in[n], u_in[cells + n], u_in[2 * cells + n]};
-    double F[3];
+    const double inv_rho = 1.0 / ic.rho, inv_rho_flux = 1.0 / ic.rho_flux;
+    double acc_[3];
 #pragma GCC unroll 2
     for (int it = 0; it < 2; ++it) {
 #pragma GCC unroll 3
       for (int a = 0; a < 3; ++a) {
         double fmu = 0;
 #pragma GCC unroll 3
-        for (int b = 0; b < 3; ++b) fmu -= (P[a][b] - (a == b ? p * cs2 : 0.0) - v[a] * v[b]) * ic.grad_rho_visc[b];
-        F[a] = ic.force[a] - p * cs2 * ic.grad_rho[a] + visc * fmu + ic.rho * gravity[a] + force_density[a];
+        for (int b = 0; b < 3; ++b) fmu -= (P[a][b] - (a == b ? p * cs2 : 0.0) - v[a] * v[b]) * ic.grad_rho[b];
+        acc_[a] = (ic.force[a] - p * cs2 * ic.grad_rho[a]) * inv_rho + gravity[a] +
+                  (visc * fmu + force_density[a]) * inv_rho_flux;
       }
 #pragma GCC unroll 3
-      for (int a = 0; a < 3; ++a) v[a] = j[a] + 0.5 * F[a] / ic.rho;
+      for (int a = 0; a < 3; ++a) v[a] = j[a] + 0.5 * acc_[a];
     }
     double f[D::Q];
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = double(g[I]) - p * D::w[I]; });
-    const std::array<double, 3> acc{F[0] / ic.rho, F[1] / ic.rho, F[2] / ic.rho};
+    const std::array<double, 3> acc{acc_[0], acc_[1], acc_[2]};
     central_moment_collide<D, double, true>(f, 1.0 / tau, omega_bulk, acc);
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = T(f[I] + p * D::w[I]); });
     u_out[n] = v[0];

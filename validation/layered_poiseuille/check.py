@@ -8,8 +8,9 @@ tabulated values (M = 1, 10, 100, 1000). Required (issue 3): L2 error of u(y) re
 analytic profile, sqrt(sum (u - u_a)^2 / sum u_a^2) over the cell centres, below 2 % for M = 53 and
 M = 1000 at the finest resolution (2h = 128 cells); convergence shown at 32, 64, 128 cells. Steady
 state: the profile changes by less than 1e-4 (relative L2) over the last tenth of the run (this check).
-Quick (ctest): M = 53 at 32 cells, L2 below 6 % (looser: the W = 4 interface spans an eighth of the
-half-channel there).
+Quick (ctest): M = 53 at 64 cells, L2 below 4 % (the 2 % at 128 cells scaled to 64 cells at first order;
+the exact diffuse-interface solution with W = 4 is itself 2.4 % from the sharp profile there, and 7.4 % at
+32 cells, so 32 cells cannot test the coupling).
 """
 import os
 import sys
@@ -27,7 +28,7 @@ RHO_W, RHO_A = 1000.0, 1.2      # kg/m^3 (case.toml)
 MU_A = 1.7996e-5                # Pa s, air (case.toml)
 NU_AIR_LAT = 0.3                # air lattice viscosity at every resolution
 U_PEAK_LAT = 0.02               # peak lattice velocity the driving force is set for
-TOL, TOL_QUICK, TOL_STEADY = 0.02, 0.06, 1e-4
+TOL, TOL_QUICK, TOL_STEADY = 0.02, 0.04, 1e-4
 SIGMA_LAT = 1e-4                # lattice surface tension (a flat interface feels none at equilibrium)
 
 
@@ -55,7 +56,10 @@ def run(args, M, n):
     mu_w = M * MU_A
     nu_w_lat = mu_w / RHO_W * dt / (dx * dx)
     h = n / 2
-    steps = int(np.ceil(6.0 * h * h / min(nu_w_lat, NU_AIR_LAT)))  # 6 viscous times: slowest mode to 4e-7
+    # 6 viscous times h^2 / nu bring the slowest mode to below 1e-6 at M = 53. At M = 1000 (nu_water about
+    # nu_air) a slower mode remains: at 32 cells it decays with a time constant of 3.2 h^2 / nu (measured),
+    # so those runs take 40 viscous times.
+    steps = int(np.ceil((40.0 if M >= 1000 else 6.0) * h * h / min(nu_w_lat, NU_AIR_LAT)))
     Y = np.linspace(-1, 1, 2001)
     peak = float(analytic(Y, M).max())
     u_c = U_PEAK_LAT / peak * dx / dt                                # m/s
@@ -85,7 +89,7 @@ def main():
     dev = check_formula()
     res.require("layered_poiseuille formula vs tabulated CSV (max |du/u_c|)", dev, "< 1e-5",
                 "CSV rounding is 5e-7", dev < 1e-5)
-    plan = {53: [32]} if args.quick else {53: [32, 64, 128], 1000: [32, 64, 128]}
+    plan = {53: [64]} if args.quick else {53: [32, 64, 128], 1000: [32, 64, 128]}
     tol = TOL_QUICK if args.quick else TOL
     fig, (ax_u, ax_e) = common.new_figure(2)
     for M, ns in plan.items():
@@ -104,7 +108,7 @@ def main():
                 Y = np.linspace(-1, 1, 401)
                 ax_u.plot(analytic(Y, M), Y, "-", lw=0.8, label="analytic M = %d" % M)
         res.require("layered_poiseuille M=%d L2 error at %d cells" % (M, ns[-1]), errs[-1], "< %g" % tol, SOURCE,
-                    errs[-1] < tol, "quick: 32 cells" if args.quick else "")
+                    errs[-1] < tol, "quick: 64 cells" if args.quick else "")
         if len(ns) > 1:
             pair, fit = common.convergence_order(ns, errs)
             res.report("layered_poiseuille M=%d convergence order" % M, pair, note="finest pair; fit over %s: %.2f" % (ns, fit))
