@@ -249,6 +249,7 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
       Section s(t, "initial.water.shapes[" + std::to_string(k) + "]", file, int(t->source().begin.line));
       c.two_phase->shapes.push_back(read_shape(s));
     }
+    c.two_phase->capillary_start = in.choice("pressure", {"balanced", "hydrostatic"}, "balanced") == "balanced";
     c.two_phase->velocity_heavy = water.vec3("velocity", "m/s").value_or(c.initial_velocity);
     water.check_unused();
     Section air = in.table("air");

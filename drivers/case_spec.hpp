@@ -46,6 +46,7 @@ struct TwoPhaseSpec {
   std::string phase_lattice = "D3Q15";                  // lattice of the phase field
   std::vector<ShapeSpec> shapes;
   std::array<double, 3> velocity_heavy{0, 0, 0}, velocity_light{0, 0, 0};  // m/s
+  bool capillary_start = true;  // [initial] pressure = "balanced": add the pressure balancing surface tension
   // [les]
   std::string les_model = "none";  // "none", "vreman", "smagorinsky"
   double les_constant = 0;         // Vreman c or Smagorinsky C_s

@@ -18,6 +18,8 @@ class Model {
   virtual void fields(lbm::FlowField& out) = 0;
   virtual std::size_t cells() const = 0;
   virtual std::string description() const = 0;
+  // What the initialisation did beyond the case file's fields (printed before the run), or "".
+  virtual std::string start_note() const { return ""; }
 };
 
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v);

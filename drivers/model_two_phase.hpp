@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "freesurface/two_phase.hpp"
 #include "model.hpp"
 
@@ -63,6 +65,12 @@ class TwoPhaseModel final : public Model {
 
   std::size_t cells() const override { return solver_.block().interior_cells(); }
   std::string description() const override { return "two-phase"; }
+  std::string start_note() const override {
+    const auto& r = solver_.capillary_start();
+    if (r.iterations == 0) return "";
+    return fmt::format("pressure    balanced start: grad p = F_s (surface tension) in the least-squares sense, "
+                       "{} CG iterations, relative residual {:.1e}\n", r.iterations, r.relative_residual);
+  }
 
  private:
   // Hydrostatic start (issue 3): with gravity along one axis, p = 0 at the face gravity points away
@@ -112,6 +120,7 @@ class TwoPhaseModel final : public Model {
             : tp.les_model == "smagorinsky" ? lbm::LesModel::smagorinsky
                                             : lbm::LesModel::none;
     p.les_constant = tp.les_constant;
+    p.capillary_start = tp.capillary_start;
     p.omega_bulk = c.bulk_rate;
     for (int a = 0; a < 3; ++a) {
       p.gravity[a] = v.units.acceleration_to_lattice(c.acceleration[a]);

@@ -62,6 +62,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   };
 
   auto model = make_model(c, conv);
+  if (const std::string note = model->start_note(); !note.empty()) log.print(note);
   const lbm::Faces faces = lattice_faces(c, u);
   auto measure = [&](const lbm::FlowField& f) {
     Diagnostics d = diagnose(f, u, faces);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "allen_cahn.hpp"
+#include "capillary_pressure.hpp"
 #include "lbm/velocity_based.hpp"
 
 namespace leap::freesurface {
@@ -38,6 +39,7 @@ struct TwoPhaseParams {
   ViscosityInterpolation viscosity = ViscosityInterpolation::harmonic_mu;
   lbm::LesModel les = lbm::LesModel::none;
   double les_constant = 0.07;  // Vreman c, or Smagorinsky C_s
+  bool capillary_start = true;  // add the pressure that balances the initial surface-tension force
 
   double density(double phi) const { return mixture_density(phi, rho_heavy, rho_light); }
 };
@@ -113,7 +115,9 @@ class TwoPhase {
         links_(lbm::make_boundary_links<Dg>(b, faces)), u_(3 * b.padded_cells(), 0.0),
         u_next_(3 * b.padded_cells(), 0.0),
         velocity_ghosts_(make_velocity_ghosts(b, faces)), off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)),
-        sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {}
+        sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {
+    for (int a = 0; a < 3; ++a) periodic_[std::size_t(a)] = faces[std::size_t(2 * a)].type == lbm::FaceType::periodic;
+  }
 
   const lbm::Block& block() const { return block_; }
   const AllenCahn<Dh, T>& phase() const { return phase_; }
@@ -121,9 +125,14 @@ class TwoPhase {
   const std::vector<double>& velocity() const { return u_; }  // padded, [a * cells + n]
 
   // phi, u (3 components) and p* on the interior cells, x fastest; g at equilibrium.
+  // With capillary_start and sigma > 0, the pressure that balances the initial surface-tension
+  // force (capillary_pressure.hpp) is added to p*, its constant chosen so that its mean over the
+  // light phase (phi < 1/2) is zero (over all cells when there is no light phase).
   void initialize(const std::vector<double>& phi, const std::vector<double>& ux, const std::vector<double>& uy,
-                  const std::vector<double>& uz, const std::vector<double>& pstar) {
+                  const std::vector<double>& uz, const std::vector<double>& pstar_in) {
     phase_.initialize(phi);
+    std::vector<double> pstar = pstar_in;
+    if (params_.capillary_start && params_.sigma > 0) add_capillary_pressure(phi, pstar);
     const lbm::Block& b = block_;
     const std::size_t cells = b.padded_cells();
     for (int z = 0; z < b.nz; ++z)
@@ -178,17 +187,48 @@ class TwoPhase {
   }
 
   long steps_done() const { return steps_; }
+  // The capillary start's solve (iterations 0 when there was none).
+  const PoissonResult& capillary_start() const { return capillary_start_; }
 
  private:
+  PhaseFieldInterface interface_policy() const {
+    const TwoPhaseParams& p = params_;
+    const double sigma = p.sigma / sigma_factor_;
+    return PhaseFieldInterface{phase_.phi().data(), off27_, p.rho_heavy, p.rho_light, p.nu_heavy,
+                               p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width,
+                               p.viscosity == ViscosityInterpolation::linear_nu ? 1.0 : 0.0,
+                               p.viscosity == ViscosityInterpolation::linear_mu ? 1.0 : 0.0,
+                               p.viscosity == ViscosityInterpolation::harmonic_mu ? 1.0 : 0.0};
+  }
+
+  void add_capillary_pressure(const std::vector<double>& phi, std::vector<double>& pstar) {
+    const lbm::Block& b = block_;
+    const PhaseFieldInterface iface = interface_policy();
+    const std::size_t N = b.interior_cells();
+    std::array<std::vector<double>, 3> F{std::vector<double>(N), std::vector<double>(N), std::vector<double>(N)};
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y)
+        for (int x = 0; x < b.nx; ++x) {
+          const std::size_t k = (std::size_t(z) * b.ny + y) * b.nx + x;
+          const lbm::InterfaceCell c = iface(b.index(x, y, z));
+          for (int a = 0; a < 3; ++a) F[std::size_t(a)][k] = c.force[a];
+        }
+    capillary_start_ = balancing_pressure({b.nx, b.ny, b.nz}, periodic_, F);
+    const std::vector<double>& pc = capillary_start_.p;
+    double light = 0, count = 0;
+    for (std::size_t k = 0; k < N; ++k)
+      if (phi[k] < 0.5) {
+        light += pc[k];
+        count += 1;
+      }
+    const double shift = count > 0 ? light / count : 0.0;
+    for (std::size_t k = 0; k < N; ++k) pstar[k] += (pc[k] - shift) / (params_.density(phi[k]) * Dg::cs2);
+  }
+
   template <lbm::LesModel M>
   void hydrodynamics() {
     const TwoPhaseParams& p = params_;
-    const double sigma = p.sigma / sigma_factor_;
-    const PhaseFieldInterface iface{phase_.phi().data(), off27_, p.rho_heavy, p.rho_light, p.nu_heavy,
-                              p.nu_light, 12.0 * sigma / p.phase.width, 1.5 * sigma * p.phase.width,
-                              p.viscosity == ViscosityInterpolation::linear_nu ? 1.0 : 0.0,
-                              p.viscosity == ViscosityInterpolation::linear_mu ? 1.0 : 0.0,
-                              p.viscosity == ViscosityInterpolation::harmonic_mu ? 1.0 : 0.0};
+    const PhaseFieldInterface iface = interface_policy();
     lbm::EddyViscosity<M> les{u_.data(), block_.padded_cells(), {}, p.les_constant};
     for (int a = 0; a < 3; ++a) {
       lbm::Vel e{0, 0, 0};
@@ -252,6 +292,8 @@ class TwoPhase {
   std::vector<VelocityGhost> velocity_ghosts_;
   std::array<std::ptrdiff_t, 27> off27_;  // D3Q27 neighbour offsets of the interface stencils
   double sigma_factor_;
+  std::array<bool, 3> periodic_{};
+  PoissonResult capillary_start_;
   long steps_ = 0;
 };
 

@@ -15,9 +15,14 @@
 // in water) unsmoothed where the collision smooths it over [1, 2, 1] / 4: layered Poiseuille flow
 // at density ratio 833 then stayed 3.8% from the exact diffuse-interface profile at 64 and 128
 // cells; with rho_flux it is within 0.1% of it (0.87% from the sharp profile at 128 cells, M = 53).
-// The forces that a static pressure balances (surface tension, F_p, gravity) keep rho: with
-// rho_flux there as well the quick Rayleigh-Taylor case left the phi bounds at t* = 1.2 and the
-// ratio-829 capillary wave was 2.5 points further off (35.0% against 32.5% at lambda = 64).
+// The forces that a static pressure balances (surface tension, F_p, gravity) keep rho. In a 1D
+// model of the steady discrete balance across a flat W = 4 interface at ratio 833 (the face flux
+// above, exact in 1D), rho there gives the jump of p = p* rho c_s^2 equal to the integral of the
+// surface-tension force within 0.08%, rho_flux for F_p gives +4.2%. Measured: F_p / rho_flux put
+// the Laplace drop at +1.3 / +1.0 / +2.4% (R = 8 / 16 / 32 cells, rising towards that limit), the
+// ratio-829 capillary wave at 5.4% (lambda = 128, against 1.5%) and made the quick Rayleigh-Taylor
+// case leave the phi bounds at t* = 1.2; rho_flux for all forces did the same to the
+// Rayleigh-Taylor case and put the capillary wave 2.5 points further off at lambda = 64.
 // Collision: g - p* w_i is a population of unit density moving with u, so the central-moment
 // operator of central_moment.hpp collides it with the acceleration F / rho and p* w_i is added
 // back; the pressure then obeys d(p*)/dt + div(u) = 0 (artificial compressibility).

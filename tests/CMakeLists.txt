@@ -1,6 +1,7 @@
 # Unit tests (GoogleTest) and output checks, run by ctest.
 add_executable(leap_tests
   test_boundary.cpp
+  test_capillary_pressure.cpp
   test_case_file.cpp
   test_collision.cpp
   test_descriptors.cpp

@@ -104,6 +104,14 @@ TEST(CaseFile, TwoPhaseCaseNeedsBothFluidsAndAWaterRegion) {
                                                  "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n");
   EXPECT_NE(cap.find("capillary time-step limit"), std::string::npos) << cap;
   EXPECT_NE(cap.find("[time]"), std::string::npos) << cap;
+  // [initial] pressure: "balanced" or "hydrostatic" for two-phase cases, unknown for one fluid.
+  const std::string drop = "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n";
+  EXPECT_EQ(error_of("tp_p_ok", tp + "[initial]\npressure = \"hydrostatic\"\n" + drop), "");
+  const std::string choice = error_of("tp_p_bad", tp + "[initial]\npressure = \"zero\"\n" + drop);
+  EXPECT_NE(choice.find("pressure"), std::string::npos) << choice;
+  EXPECT_NE(choice.find("balanced"), std::string::npos) << choice;
+  const std::string single = error_of("sp_p", std::string(kValid) + "[initial]\npressure = \"balanced\"\n");
+  EXPECT_NE(single.find("pressure"), std::string::npos) << single;
 }
 
 TEST(CaseFile, WrongTypeNamesKey) {

@@ -71,8 +71,9 @@ TEST(TwoPhase, PhaseMassIsConservedWithTheD3Q27PhaseFieldLesAndWetting) {
 }
 
 // Laplace law in 3D, Delta p = 2 sigma / R. At R = 8 cells (W = 4) the diffuse interface costs a
-// few percent (measured +3.0% with the lattice surface-tension factor, -3.5% without); the 2%
-// requirement of issue 3 applies at R = 32 (validation/laplace).
+// few percent (measured +3.5% with the lattice surface-tension factor and the balanced start,
+// +3.0% started from p* = 0, -3.5% without the factor); the 2% requirement of issue 3 applies at
+// R = 32 (validation/laplace).
 TEST(LaplacePressure, SmallDropMatchesTwoSigmaOverRadiusWithinFivePercent) {
   const int n = 32;
   const double R = 8;
@@ -92,7 +93,9 @@ TEST(LaplacePressure, SmallDropMatchesTwoSigmaOverRadiusWithinFivePercent) {
 // Two layers between no-slip walls, heavy on top, viscosity ratio 53 and density ratio 833, flat
 // interface mid-channel, uniform driving force G. Analytic profile: Fakhari, Mitchell, Leonardi &
 // Bolster 2017, Phys. Rev. E 96, 053301 (layered_poiseuille_analytic.csv). Measured L2 error at
-// 64 cells: 3.1% (harmonic viscosity); issue 3 asks for 2%, so this test guards the present state.
+// 64 cells after 2.2 viscous times: 2.5% (3.1% before the mean face density divided F_mu and the
+// driving force); the exact diffuse-interface profile is itself 2.3% off at 64 cells, and issue
+// 3's 2% applies at 128 cells (validation/layered_poiseuille), so 4% guards this state.
 TEST(LayeredPoiseuille, ViscosityRatio53AtDensityRatio833) {
   const int ny = 64;
   const double h = ny / 2.0, G = 1e-8, ratio = 833, M = 53, nu_l = 0.3;
@@ -122,6 +125,7 @@ TEST(LayeredPoiseuille, ViscosityRatio53AtDensityRatio833) {
     e2 += (un - ua) * (un - ua);
     r2 += ua * ua;
   }
+  RecordProperty("l2_error", std::to_string(std::sqrt(e2 / r2)));
   EXPECT_LT(std::sqrt(e2 / r2), 0.04);
 }
 

@@ -18,7 +18,8 @@ Required (issue 3): RMS < 5 % at lambda = 128 cells for both set-ups, and the RM
 the 5 % at 128 cells scaled to 64 cells at first order in 1/lambda, the order the measured error shows).
 Reported: the observed order, the mean half period (zero crossings of a) against the reference's, the
 measurement offset at t = 0 and the phase-mass drift.
-Mobility M = 0.05 and W = 4 (LEAP defaults): the sharp-interface reference has no counterpart.
+W = 4 in both; mobility M = 0.05 (LEAP default) at equal densities, M = 0.4 at density ratio 829 (the reason is
+in rho_ratio829/case.toml); the sharp-interface reference has no counterpart.
 """
 import os
 import sys

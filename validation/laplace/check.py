@@ -2,8 +2,11 @@
 """Laplace law: pressure jump across a static water drop in air and an air bubble in water, 3D.
 
 Delta p = 2 sigma / R (Young-Laplace); R = 8, 16, 32 cells (one octant, symmetry planes), density ratio
-833, viscosity ratio 53 (water/air). p_in is the mean pressure over r < R/2, p_out over cells farther
-than R + 2 W from the centre. Required: |Delta p / (2 sigma / R) - 1| < 2 % at R = 32 cells (issue 3).
+833, viscosity ratio 53 (water/air), box 2 R (octant). p_in is the mean pressure over r < R/2, p_out over
+cells farther than R + 2 W from the centre. (A 1.5 R box put the symmetry planes 2 W from the interface, where
+the zero-gradient ghost cuts the phi tail: the air pressure then varied by 2 % of Delta p within the air at
+R = 16.) The pressure starts balanced ([initial] pressure = "balanced", the default): the drop starts at
+equilibrium instead of reaching it through a start-up wave. Required: |Delta p / (2 sigma / R) - 1| < 2 % at R = 32 cells (issue 3).
 Reported: the same at R = 8 and 16, and the spurious velocity U = max|u| sqrt(rho_water D / sigma)
 (Popinet 2009, J. Comput. Phys. 228, 5838, sec. 4.1).
 """
@@ -43,7 +46,7 @@ def main():
     args = common.parse_args(__doc__.splitlines()[0])
     res = common.Results("laplace", args.report, args.quick)
     cells = [8, 16] if args.quick else [8, 16, 32]
-    L = 1.5 * R
+    L = 2.0 * R
     bubble_shapes = ('[{ type = "box", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] },'
                      ' { type = "sphere", center = [0.0, 0.0, 0.0], radius = %r, operation = "difference" }]' % R)
     fig, (ax_p, ax_r) = common.new_figure(2)

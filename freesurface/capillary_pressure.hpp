@@ -1,0 +1,119 @@
+#pragma once
+// The pressure that balances a force field at rest: grad p = F, solved in the least-squares sense
+// as the Poisson problem lap p = div F (the irrotational part of F). Used for the start of a
+// two-phase run: an initial drop carries its Laplace pressure from step 0 instead of building it
+// up through the artificial compressibility of the velocity-based scheme, whose start-up wave
+// (div u != 0) compresses the conservatively transported phi in the bulk (measured: phi = 0.979 at
+// the centre of an octant drop at R = 16 after 640 steps when started from p = 0).
+// Discretisation: 7-point Laplacian, face forces as the mean of the two cells; a periodic
+// direction wraps, any other face is a zero-flux (Neumann) face, so the problem is singular with
+// the constants as null space and the right-hand side is projected onto zero mean. Conjugate
+// gradients; the dot products are summed in fixed blocks in a fixed order, so the result does not
+// depend on the thread count.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace leap::freesurface {
+
+struct PoissonResult {
+  std::vector<double> p;  // interior cells, x fastest, zero mean
+  int iterations = 0;
+  double relative_residual = 0;
+};
+
+namespace detail {
+
+// Sum of a[k] * b[k] over k < n in blocks of 4096: block sums in parallel, their sum in order.
+inline double fixed_order_dot(const std::vector<double>& a, const std::vector<double>& b) {
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t n = a.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> part(blocks, 0.0);
+#pragma omp parallel for schedule(static) if (blocks > 4)
+  for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(blocks); ++k) {
+    double s = 0;
+    const std::size_t end = std::min(n, std::size_t(k + 1) * kBlock);
+    for (std::size_t i = std::size_t(k) * kBlock; i < end; ++i) s += a[i] * b[i];
+    part[std::size_t(k)] = s;
+  }
+  double s = 0;
+  for (double v : part) s += v;
+  return s;
+}
+
+}  // namespace detail
+
+// F: three components on the interior cells (x fastest), lattice units (dx = 1).
+inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::array<bool, 3>& periodic,
+                                        const std::array<std::vector<double>, 3>& F, double tolerance = 1e-10,
+                                        int max_iterations = 5000) {
+  const std::size_t N = std::size_t(n[0]) * n[1] * n[2];
+  const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
+  // Neighbour of cell k with coordinate q along axis a, step s = +-1; -1 where the face is a wall.
+  auto neighbour = [&](std::size_t k, int a, int q, int s) -> std::ptrdiff_t {
+    const int r = q + s;
+    if (r >= 0 && r < n[a]) return std::ptrdiff_t(k) + s * stride[a];
+    if (!periodic[a]) return -1;
+    return std::ptrdiff_t(k) + (r < 0 ? (n[a] - 1) : -(n[a] - 1)) * stride[a];
+  };
+  // out[k] = sum over the open faces of cell k of term(k, m, a, d), m the neighbour across the
+  // face along axis a in direction d = +-1 (wall faces carry nothing).
+  auto face_sum = [&](std::vector<double>& out, auto&& term) {
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int z = 0; z < n[2]; ++z)
+      for (int yy = 0; yy < n[1]; ++yy)
+        for (int xx = 0; xx < n[0]; ++xx) {
+          const std::size_t k = (std::size_t(z) * n[1] + yy) * n[0] + xx;
+          const int q[3] = {xx, yy, z};
+          double s = 0;
+          for (int a = 0; a < 3; ++a)
+            for (int d = -1; d <= 1; d += 2) {
+              const std::ptrdiff_t m = neighbour(k, a, q[a], d);
+              if (m >= 0) s += term(k, std::size_t(m), a, d);
+            }
+          out[k] = s;
+        }
+  };
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = -lap(x)
+    face_sum(y, [&](std::size_t k, std::size_t m, int, int) { return x[k] - x[m]; });
+  };
+  // b = -div F with face values (F_k + F_m) / 2; zero flux through walls.
+  std::vector<double> b(N, 0.0);
+  face_sum(b, [&](std::size_t k, std::size_t m, int a, int d) {
+    return -d * 0.5 * (F[std::size_t(a)][k] + F[std::size_t(a)][m]);
+  });
+  const std::vector<double> ones(N, 1.0);
+  const double mean_b = detail::fixed_order_dot(b, ones) / double(N);
+  for (double& v : b) v -= mean_b;
+
+  PoissonResult res;
+  res.p.assign(N, 0.0);
+  std::vector<double> r = b, d = b, Ad(N, 0.0);
+  const double bb = detail::fixed_order_dot(b, b);
+  double rr = bb;
+  if (bb == 0) return res;
+  for (int it = 0; it < max_iterations; ++it) {
+    apply(d, Ad);
+    const double alpha = rr / detail::fixed_order_dot(d, Ad);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) {
+      res.p[std::size_t(k)] += alpha * d[std::size_t(k)];
+      r[std::size_t(k)] -= alpha * Ad[std::size_t(k)];
+    }
+    const double rr_new = detail::fixed_order_dot(r, r);
+    res.iterations = it + 1;
+    res.relative_residual = std::sqrt(rr_new / bb);
+    if (res.relative_residual < tolerance) break;
+    const double beta = rr_new / rr;
+    rr = rr_new;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) d[std::size_t(k)] = r[std::size_t(k)] + beta * d[std::size_t(k)];
+  }
+  const double mean_p = detail::fixed_order_dot(res.p, ones) / double(N);
+  for (double& v : res.p) v -= mean_p;
+  return res;
+}
+
+}  // namespace leap::freesurface
