@@ -1,3 +1,4 @@
-# body/: shapes, meshes, kinematics and rigid-body dynamics (issue 4). Depends on lbm/ only.
-add_library(leap_body INTERFACE)
-target_link_libraries(leap_body INTERFACE leap_lbm Eigen3::Eigen assimp::assimp SUNDIALS::cvode_shared)
+# body/: shapes, meshes, kinematics and rigid-body dynamics (issues 4-5). Depends on lbm/ only.
+add_library(leap_body STATIC rigid_body.cpp)
+target_include_directories(leap_body PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(leap_body PUBLIC leap_lbm Eigen3::Eigen assimp::assimp SUNDIALS::cvode_shared)

@@ -1,0 +1,118 @@
+#pragma once
+// Rigid-body dynamics (DESIGN 4, paper eq. (29)): Newton-Euler for the centre of mass x_G and the
+// orientation, integrated by SUNDIALS CVODE (non-stiff Adams-Moulton with fixed-point iteration).
+// State: x_G, the unit quaternion q (body to world), the linear momentum P and the angular
+// momentum L about x_G, both in the world frame:
+//   dx_G/dt = P / m,   dq/dt = 1/2 (0, omega) q,   dP/dt = F + m g,   dL/dt = T,
+//   omega = R J_b^-1 R^T L,
+// with J_b the inertia tensor in the body frame, which may change between calls (a deforming
+// body). Loads F, T (world frame, torque about x_G) come from a callback evaluated at CVODE's
+// internal times, so a caller can hold them constant over a fluid step or interpolate them.
+// Degrees of freedom per world axis: free, fixed (velocity zero), or prescribed (a velocity
+// function of time); the momentum of a constrained axis follows the constraint, not the loads.
+// Events: root functions on a coordinate of x_G (for instance "y_G crosses 4.5 m upward"), located
+// by CVODE's root finding to its tolerance and returned with their time and state.
+// SI units throughout (the driver converts from lattice units). CVODE's memory is kept between
+// calls and reinitialised at each advance(), since the loads are discontinuous between fluid steps.
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace leap::body {
+
+struct RigidBodyState {
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();           // centre of mass, m
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  // body to world
+  Eigen::Vector3d P = Eigen::Vector3d::Zero();           // linear momentum, kg m/s
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();           // angular momentum about x_G, kg m^2/s
+};
+
+struct Loads {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // N, world frame (gravity is added separately)
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // N m about x_G, world frame
+};
+
+enum class Dof { free, fixed, prescribed };
+
+// A crossing of coordinate `axis` of x_G through `level`; direction +1 upward (increasing),
+// -1 downward, 0 either.
+struct EventSpec {
+  std::string name;
+  int axis = 1;
+  double level = 0;
+  int direction = 0;
+};
+
+struct EventHit {
+  std::string name;
+  double time;
+  RigidBodyState state;
+};
+
+struct RigidBodyOptions {
+  double relative_tolerance = 1e-12;
+  double absolute_tolerance = 1e-14;  // scaled per component by the body's length and velocity (see .cpp)
+  long max_steps = 100000;            // CVODE steps per advance()
+};
+
+class RigidBody {
+ public:
+  using LoadFn = std::function<Loads(double t, const RigidBodyState&)>;
+  using VelocityFn = std::function<double(double t)>;
+
+  // mass > 0 (kg); inertia: symmetric positive definite body-frame tensor about x_G (kg m^2).
+  RigidBody(double mass, const Eigen::Matrix3d& inertia_body, const RigidBodyState& initial, double t0 = 0,
+            const Eigen::Vector3d& gravity = Eigen::Vector3d::Zero(), const RigidBodyOptions& options = {});
+  ~RigidBody();
+  RigidBody(const RigidBody&) = delete;
+  RigidBody& operator=(const RigidBody&) = delete;
+
+  // Degrees of freedom per world axis; a prescribed one takes its velocity (m/s or rad/s) from fn.
+  void set_translation(int axis, Dof dof, VelocityFn fn = nullptr);
+  void set_rotation(int axis, Dof dof, VelocityFn fn = nullptr);
+  void add_event(const EventSpec& e);
+  void set_inertia(const Eigen::Matrix3d& inertia_body);  // takes effect at the next advance()
+
+  // Integrates from time() to time() + dt with the loads callback; returns the events passed.
+  std::vector<EventHit> advance(double dt, const LoadFn& loads);
+
+  double time() const { return t_; }
+  double mass() const { return mass_; }
+  const RigidBodyState& state() const { return state_; }
+  Eigen::Vector3d velocity() const;          // m/s
+  Eigen::Vector3d angular_velocity() const;  // rad/s, world frame
+  double kinetic_energy() const;             // J
+  long cvode_steps() const { return steps_; }
+
+  // The constrained right-hand side, public for tests: y = (x, q (w, x, y, z), P, L), 13 values.
+  void derivative(double t, const double* y, double* dy, const LoadFn& loads) const;
+
+ private:
+  struct Cvode;
+  Eigen::Vector3d omega_of(const Eigen::Quaterniond& q, const Eigen::Vector3d& L) const;
+  Eigen::Vector3d omega_constrained(const Eigen::Matrix3d& R, const Eigen::Vector3d& L, double t) const;
+  void pack(const RigidBodyState& s, double* y) const;
+  RigidBodyState unpack(const double* y) const;
+
+  double mass_;
+  Eigen::Matrix3d J_, J_inv_;
+  RigidBodyState state_;
+  double t_;
+  Eigen::Vector3d gravity_;
+  RigidBodyOptions options_;
+  std::array<Dof, 3> trans_{Dof::free, Dof::free, Dof::free}, rot_{Dof::free, Dof::free, Dof::free};
+  std::array<VelocityFn, 3> trans_fn_{}, rot_fn_{};
+  std::vector<EventSpec> events_;
+  std::unique_ptr<Cvode> cvode_;
+  long steps_ = 0;
+};
+
+// Eigenvalues of a symmetric inertia tensor must be positive and satisfy the triangle
+// inequalities (I1 <= I2 + I3 and permutations) for a physical mass distribution; "" when they do.
+std::string check_inertia(const Eigen::Matrix3d& J);
+
+}  // namespace leap::body
