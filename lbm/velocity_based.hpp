@@ -1,7 +1,7 @@
 #pragma once
 // Velocity-based (pressure-evolution) multiphase hydrodynamics (DESIGN 3; Fakhari, Mitchell,
 // Leonardi & Bolster 2017, Phys. Rev. E 96, 053301, "improved locality"):
-//   g_i^eq = p* w_i + (Gamma_i(u) - w_i),  p* = sum g_i,  u = sum c_i g_i + F / (2 rho),
+//   g_i^eq = p* w_i + (Gamma_i(u) - w_i),  p* = sum g_i,  u = sum c_i g_i + a / 2 (a: below),
 //   F = F_interface + F_p + F_mu + rho g,  F_p = -p* c_s^2 grad(rho),
 //   F_mu = -((tau - 1/2)/tau) [sum c_i c_i (g_i - g_i^eq)] . grad(rho)   (local viscous force),
 // u and F_mu depend on each other: two fixed-point iterations from the last step's u.
@@ -43,7 +43,7 @@ namespace leap::lbm {
 
 struct InterfaceCell {
   double rho;           // local density (lattice units)
-  double rho_flux;      // density that divides the viscous and driving forces (see below)
+  double rho_flux;      // density that divides the viscous and driving forces (header comment)
   double grad_rho[3];   // in the pressure and viscous forces, with the same stencil as the interface force
   double force[3];      // interface force density (surface tension), lattice units
   double nu;            // local kinematic viscosity (lattice units)
