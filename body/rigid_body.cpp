@@ -94,7 +94,7 @@ void RigidBody::set_rotation(int axis, Dof dof, VelocityFn fn) {
   if (dof == Dof::prescribed && !fn) throw std::invalid_argument("rigid body: a prescribed rotation needs a velocity");
   rot_[std::size_t(axis)] = dof;
   rot_fn_[std::size_t(axis)] = fn;
-  cvode_.reset();  // the constrained angular momentum is recomputed from omega below
+  // the constrained angular momentum follows the imposed omega
   state_.L = (state_.q.toRotationMatrix() * J_ * state_.q.toRotationMatrix().transpose()) * omega_of(state_.q, state_.L);
 }
 
@@ -107,14 +107,11 @@ void RigidBody::add_event(const EventSpec& e) {
 // omega with the constrained world components imposed: the free ones solve
 // J_ff omega_f = L_f - J_fc omega_c, J = R J_b R^T the world-frame tensor.
 Eigen::Vector3d RigidBody::omega_of(const Eigen::Quaterniond& q, const Eigen::Vector3d& L) const {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  bool all_free = true;
-  for (Dof d : rot_) all_free = all_free && d == Dof::free;
-  if (all_free) return R * (J_inv_ * (R.transpose() * L));
-  return omega_constrained(R, L, t_);
+  return omega_constrained(q.normalized().toRotationMatrix(), L, t_);
 }
 
 Eigen::Vector3d RigidBody::omega_constrained(const Eigen::Matrix3d& R, const Eigen::Vector3d& L, double t) const {
+  if (rot_[0] == Dof::free && rot_[1] == Dof::free && rot_[2] == Dof::free) return R * (J_inv_ * (R.transpose() * L));
   const Eigen::Matrix3d J = R * J_ * R.transpose();
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   int fr[3], nf = 0;
@@ -139,10 +136,7 @@ Eigen::Vector3d RigidBody::omega_constrained(const Eigen::Matrix3d& R, const Eig
 void RigidBody::derivative(double t, const double* y, double* dy, const LoadFn& loads) const {
   const RigidBodyState s = unpack(y);
   const Loads f = loads ? loads(t, s) : Loads{};
-  const Eigen::Matrix3d R = s.q.normalized().toRotationMatrix();
-  bool all_free = true;
-  for (Dof d : rot_) all_free = all_free && d == Dof::free;
-  const Eigen::Vector3d w = all_free ? Eigen::Vector3d(R * (J_inv_ * (R.transpose() * s.L))) : omega_constrained(R, s.L, t);
+  const Eigen::Vector3d w = omega_constrained(s.q.normalized().toRotationMatrix(), s.L, t);
   for (int a = 0; a < 3; ++a) {
     switch (trans_[std::size_t(a)]) {
       case Dof::free:
