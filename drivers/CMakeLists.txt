@@ -3,6 +3,7 @@ add_library(leap_drivers
   bench.cpp
   case_spec.cpp
   diagnostics.cpp
+  mesh_info.cpp
   model.cpp
   model_two_phase_d3q19_double.cpp
   model_two_phase_d3q19_float.cpp

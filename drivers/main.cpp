@@ -1,8 +1,9 @@
-// The `leap` command: run, check and benchmark case directories.
+// The `leap` command: run, check and benchmark case directories; inspect meshes.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "bench.hpp"
+#include "mesh_info.hpp"
 #include "run.hpp"
 #include "toml_reader.hpp"
 
@@ -49,6 +50,15 @@ int main(int argc, char** argv) {
   b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration");
   b->add_flag("--json", bench.json, "machine-readable output, one row per configuration");
 
+  std::string mesh_file;
+  double mesh_scale = 1.0, mesh_density = 1000.0;
+  auto* m = app.add_subcommand("mesh", "inspect mesh files");
+  m->require_subcommand(1);
+  auto* mi = m->add_subcommand("info", "counts, watertightness, volume, centre of mass and inertia of a mesh file");
+  mi->add_option("file", mesh_file, "mesh file (STL, OBJ, PLY, ...)")->required();
+  mi->add_option("--scale", mesh_scale, "multiply the coordinates by S (to metres)")->check(CLI::PositiveNumber);
+  mi->add_option("--density", mesh_density, "uniform density for mass and inertia (kg/m^3)")->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*r) {
@@ -57,6 +67,7 @@ int main(int argc, char** argv) {
     }
     if (*c) return leap::drivers::check_case(check_dir, check_sets);
     if (*b) return leap::drivers::run_bench(bench);
+    if (*mi) return leap::drivers::mesh_info(mesh_file, mesh_scale, mesh_density, std::cout, std::cerr);
   } catch (const leap::drivers::CaseError& e) {
     std::cerr << "leap: error: " << e.what() << "\n";
     return 2;

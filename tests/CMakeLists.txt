@@ -7,6 +7,7 @@ add_executable(leap_tests
   test_descriptors.cpp
   test_interface_diagnostics.cpp
   test_les.cpp
+  test_mesh.cpp
   test_rigid_body.cpp
   test_wetting.cpp
   test_determinism.cpp
