@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "body/mesh.hpp"
 #include "toml_reader.hpp"
 
 namespace leap::drivers {
@@ -19,32 +20,36 @@ int axis_index(Section& s, const std::string& key, const std::string& v) {
 }
 
 FaceSpec read_face(Section& b, const std::string& key) {
-  static const std::vector<std::string> types{"periodic", "no_slip", "free_slip", "moving_wall"};
+  static const std::vector<std::string> types{"periodic", "no_slip", "free_slip", "moving_wall", "velocity"};
   auto to_type = [](const std::string& t) {
     if (t == "periodic") return lbm::FaceType::periodic;
     if (t == "no_slip") return lbm::FaceType::no_slip;
     if (t == "free_slip") return lbm::FaceType::free_slip;
-    return lbm::FaceType::moving_wall;
+    return lbm::FaceType::moving_wall;  // moving_wall, velocity: bounce-back with the face velocity
   };
   FaceSpec f;
   const toml::node* n = b.node(key);
   if (!n) b.fail(key, "missing boundary condition (one of periodic, no_slip, free_slip, moving_wall)");
   if (n->is_string()) {
     f.type = to_type(b.choice(key, types, ""));
-    if (f.type == lbm::FaceType::moving_wall) b.fail(key, "a moving_wall needs a velocity: { type = \"moving_wall\", velocity = [u, v, w] }");
+    if (f.type == lbm::FaceType::moving_wall)
+      b.fail(key, "a moving_wall or velocity face needs a velocity: { type = \"moving_wall\", velocity = [u, v, w] }");
     return f;
   }
   Section t = b.table(key);
   const std::string type = t.choice("type", types, "");
-  if (type.empty()) t.fail("type", "missing required key (periodic, no_slip, free_slip or moving_wall)");
+  if (type.empty()) t.fail("type", "missing required key (periodic, no_slip, free_slip, moving_wall or velocity)");
   f.type = to_type(type);
+  f.inflow_outflow = type == "velocity";
   if (f.type == lbm::FaceType::moving_wall) {
     auto v = t.vec3("velocity", "m/s");
-    if (!v) t.fail("velocity", "missing required key for a moving_wall (m/s)");
+    if (!v) t.fail("velocity", "missing required key for a " + type + " face (m/s)");
     f.velocity = *v;
   }
+  if (f.inflow_outflow) f.phase = t.number("phase", 1.0, 0.0, 1.0);  // what flows in: 1 water, 0 air
+  else if (t.has("phase")) t.fail("phase", "only a velocity face carries a phase");
   if (t.has("contact_angle")) {
-    if (f.type != lbm::FaceType::no_slip && f.type != lbm::FaceType::moving_wall)
+    if ((f.type != lbm::FaceType::no_slip && f.type != lbm::FaceType::moving_wall) || f.inflow_outflow)
       t.fail("contact_angle", "a contact angle belongs to a wall (no_slip or moving_wall)");
     // 5..175 degrees: closer to 0 or 180 the wall is completely wetted or dry and no contact line
     // forms on a W-wide interface.
@@ -108,6 +113,100 @@ ShapeSpec read_shape(Section& s) {
   }
   s.check_unused();
   return sh;
+}
+
+BodySpec read_body(Section& s, const CaseSpec& c) {
+  BodySpec b;
+  b.shape_name = s.choice("shape", {"sphere", "ellipsoid", "box", "cylinder", "mesh"}, "");
+  if (b.shape_name.empty()) s.fail("shape", "missing: sphere, ellipsoid, box, cylinder or mesh");
+  auto need3 = [&](const std::string& k, const char* unit) {
+    auto v = s.vec3(k, unit);
+    if (!v) s.fail(k, "missing required key for a " + b.shape_name);
+    for (double x : *v)
+      if (!(x > 0)) s.fail(k, "each component must be positive");
+    return body::Vec3((*v)[0], (*v)[1], (*v)[2]);
+  };
+  if (b.shape_name == "sphere") {
+    b.shape = std::make_shared<body::Sphere>(s.required_number("radius", 0, kHuge, true, "m"));
+  } else if (b.shape_name == "ellipsoid") {
+    b.shape = std::make_shared<body::Ellipsoid>(need3("semi_axes", "m"));
+  } else if (b.shape_name == "box") {
+    b.shape = std::make_shared<body::Box>(0.5 * need3("size", "m"));
+  } else if (b.shape_name == "cylinder") {
+    b.shape = std::make_shared<body::Cylinder>(s.required_number("radius", 0, kHuge, true, "m"),
+                                               0.5 * s.required_number("length", 0, kHuge, true, "m"));
+  } else {
+    auto f = s.string("file");
+    if (!f) s.fail("file", "missing required key for a mesh (a path relative to the case directory)");
+    const double scale = s.number("scale", 1.0, 0, kHuge, true);
+    const std::filesystem::path path = c.dir / *f;
+    try {
+      body::TriangleMesh m = body::load_mesh(path, scale);
+      body::require_closed(m, path.string(), &b.mesh_note);
+      b.shape = std::make_shared<body::MeshShape>(std::move(m), path.filename().string());
+    } catch (const body::MeshError& e) {
+      s.fail("file", e.what());
+    }
+  }
+  b.density = s.required_number("density", 0, kHuge, true, "kg/m^3");
+  auto pos = s.vec3("position", "m");
+  if (!pos) s.fail("position", "missing required key: the centre of mass (m)");
+  b.position = *pos;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = c.origin[a], hi = c.origin[a] + c.cells[a] * c.dx;
+    if (b.position[a] < lo || b.position[a] > hi)
+      s.fail("position", fmt::format("the centre of mass must lie in the domain ({:g} to {:g} m on axis {})", lo, hi, a));
+  }
+  if (s.has("orientation")) {
+    const toml::array* q = s.node("orientation")->as_array();
+    if (!q || q->size() != 4) s.fail("orientation", "expected a unit quaternion [w, x, y, z] (body to world)");
+    double n2 = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      auto v = q->get(k)->value<double>();
+      if (!v) s.fail("orientation", "expected numbers");
+      b.orientation[k] = *v;
+      n2 += *v * *v;
+    }
+    if (std::abs(std::sqrt(n2) - 1) > 1e-6) s.fail("orientation", fmt::format("the quaternion must have norm 1 (it has {:.9g})", std::sqrt(n2)));
+  }
+  b.velocity = s.vec3("velocity", "m/s").value_or(b.velocity);
+  b.angular_velocity = s.vec3("angular_velocity", "rad/s").value_or(b.angular_velocity);
+  b.contact_angle = s.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
+  const std::vector<std::string> dofs{"free", "fixed", "prescribed"};
+  for (const char* key : {"translation", "rotation"}) {
+    if (!s.has(key)) continue;
+    auto v = s.strings(key, dofs);
+    if (!v || v->size() != 3) s.fail(key, "expected three of \"free\", \"fixed\", \"prescribed\" (per world axis x, y, z)");
+    auto& dst = std::string(key) == "translation" ? b.translation : b.rotation;
+    for (int a = 0; a < 3; ++a) dst[a] = (*v)[a];
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (b.translation[a] == "fixed" && b.velocity[a] != 0)
+      s.fail("velocity", fmt::format("axis {} is fixed: its velocity must be 0 (use \"prescribed\" for a constant speed)", a));
+    if (b.rotation[a] == "fixed" && b.angular_velocity[a] != 0)
+      s.fail("angular_velocity", fmt::format("rotation axis {} is fixed: its angular velocity must be 0", a));
+  }
+  if (s.has("events")) {
+    const toml::array* arr = s.node("events")->as_array();
+    if (!arr) s.fail("events", "expected an array of { name, axis, level, direction } tables");
+    for (std::size_t k = 0; k < arr->size(); ++k) {
+      const toml::table* t = arr->get(k)->as_table();
+      if (!t) s.fail("events", "element " + std::to_string(k) + " is not a table");
+      Section e(t, "body.events[" + std::to_string(k) + "]", c.file.string(), int(t->source().begin.line));
+      BodyEventSpec ev;
+      auto name = e.string("name");
+      if (!name || name->empty()) e.fail("name", "missing required key (the event's name in events.csv)");
+      ev.name = *name;
+      ev.axis = axis_index(e, "axis", e.string("axis").value_or("y"));
+      ev.level = e.required_number("level", -kHuge, kHuge, false, "m");
+      const std::string d = e.choice("direction", {"up", "down", "either"}, "either");
+      ev.direction = d == "up" ? 1 : d == "down" ? -1 : 0;
+      e.check_unused();
+      b.events.push_back(ev);
+    }
+  }
+  s.check_unused();
+  return b;
 }
 
 }  // namespace
@@ -223,8 +322,14 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   if (!b.present()) throw CaseError(case_message(file, 0, "[boundary]", "missing required section (x_min ... z_max)"));
   for (int k = 0; k < 6; ++k) {
     c.faces[k] = read_face(b, lbm::face_name(k));
-    if (c.faces[k].velocity[k / 2] != 0)
-      b.fail(lbm::face_name(k), "a moving_wall slides in its own plane: the velocity component normal to the face must be 0");
+    if (c.faces[k].velocity[k / 2] != 0 && !c.faces[k].inflow_outflow)
+      b.fail(lbm::face_name(k), "a moving_wall slides in its own plane: the velocity component normal to the face must be 0 "
+                                "(an inflow or outflow is a \"velocity\" face)");
+    if (c.faces[k].inflow_outflow) {
+      for (int a = 0; a < 3; ++a)
+        if (a != k / 2 && c.faces[k].velocity[a] != 0)
+          b.fail(lbm::face_name(k), "a velocity face (inflow or outflow) takes a velocity normal to the face only");
+    }
     if (c.faces[k].contact_angle != 90 && !c.two_phase)
       b.fail(lbm::face_name(k), "contact_angle needs a two-phase case ([fluids])");
   }
@@ -280,6 +385,12 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
       for (std::size_t j = 0; j < i; ++j)
         if ((*fl2)[i] == (*fl2)[j]) o.fail("fields", "\"" + (*fl2)[i] + "\" is listed twice");
     c.fields = *fl2;
+  }
+
+  Section& bd = r.section("body");
+  if (bd.present()) {
+    if (!c.two_phase) throw CaseError(case_message(file, bd.line(), "[body]", "bodies are implemented for two-phase cases ([fluids]) only"));
+    c.body = read_body(bd, c);
   }
 
   Section& g = r.section("guard");

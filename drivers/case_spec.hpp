@@ -3,10 +3,12 @@
 // Every key is documented once in docs/case-format.md.
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "body/shapes.hpp"
 #include "lbm/boundary.hpp"
 #include "lbm/single_phase.hpp"
 
@@ -16,6 +18,8 @@ struct FaceSpec {
   lbm::FaceType type = lbm::FaceType::periodic;
   std::array<double, 3> velocity{0, 0, 0};  // m/s (moving_wall)
   double contact_angle = 90;                // degrees, through the water (walls in two-phase cases)
+  bool inflow_outflow = false;              // type "velocity": a prescribed normal velocity (inflow or outflow)
+  double phase = 1;                         // velocity face: phi of what flows in (1 water, 0 air)
 };
 
 struct ShearWaveSpec {
@@ -50,6 +54,29 @@ struct TwoPhaseSpec {
   // [les]
   std::string les_model = "none";  // "none", "vreman", "smagorinsky"
   double les_constant = 0;         // Vreman c or Smagorinsky C_s
+};
+
+// [body]: one immersed rigid body (DESIGN 4). The shape is built (and a mesh read and checked) when
+// the case is read, so that a bad body stops before any compute.
+struct BodyEventSpec {
+  std::string name;
+  int axis = 1;
+  double level = 0;   // m
+  int direction = 0;  // +1 upward, -1 downward, 0 either
+};
+
+struct BodySpec {
+  std::string shape_name;                       // sphere, ellipsoid, box, cylinder, mesh
+  std::shared_ptr<const body::Shape> shape;
+  std::string mesh_note;                        // what the mesh check did (e.g. reversed faces), or ""
+  double density = 1000;                        // kg/m^3
+  std::array<double, 3> position{0, 0, 0};      // m, centre of mass
+  std::array<double, 4> orientation{1, 0, 0, 0};  // unit quaternion (w, x, y, z), body to world
+  std::array<double, 3> velocity{0, 0, 0};      // m/s
+  std::array<double, 3> angular_velocity{0, 0, 0};  // rad/s, world frame
+  double contact_angle = 90;                    // degrees, through the water
+  std::array<std::string, 3> translation{"free", "free", "free"}, rotation{"free", "free", "free"};
+  std::vector<BodyEventSpec> events;
 };
 
 struct CaseSpec {
@@ -89,6 +116,8 @@ struct CaseSpec {
   double fields_every = 0;                        // s, 0: first and last only
   double series_every = 0;                        // s, 0: end_time / 1000
   std::vector<std::string> fields{"density", "velocity", "pressure"};  // + "phase" in two-phase cases
+  // [body]
+  std::optional<BodySpec> body;
   // [guard]
   double max_lattice_velocity = 0.35;
 };

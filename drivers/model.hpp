@@ -1,6 +1,7 @@
 #pragma once
 // The physics a case runs, behind one interface for the time loop: the single-phase LBM, or water
 // and air (phase field + velocity-based hydrodynamics). Chosen once from the case file.
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -20,6 +21,14 @@ class Model {
   virtual std::string description() const = 0;
   // What the initialisation did beyond the case file's fields (printed before the run), or "".
   virtual std::string start_note() const { return ""; }
+  // Models with an immersed body: its outputs (body.csv, events.csv) go to this directory.
+  virtual void open_outputs(const std::filesystem::path& /*dir*/) {}
+  // Called at each output of the time series.
+  virtual void write_series(long /*step*/, double /*time*/) {}
+  // The "body" object of summary.json, or "" when there is none.
+  virtual std::string body_summary() const { return ""; }
+  // A blow-up the model detected itself (a body leaving the domain), or "".
+  virtual std::string failure() const { return ""; }
 };
 
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "body_coupling.hpp"
 #include "freesurface/two_phase.hpp"
 #include "model.hpp"
 
@@ -36,10 +37,24 @@ class TwoPhaseModel final : public Model {
           f.uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
         }
     hydrostatic_pressure(c, v, phi, pstar);
+    if (c.body) BodyCoupling<Solver>::initial_velocity(c, u, f.ux, f.uy, f.uz);
     solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
+    if (c.body) body_ = std::make_unique<BodyCoupling<Solver>>(c, v, solver_);
   }
 
-  void step() override { solver_.step(); }
+  void step() override {
+    if (body_) body_->before_step();
+    solver_.step();
+    if (body_) body_->after_step();
+  }
+  void open_outputs(const std::filesystem::path& dir) override {
+    if (body_) body_->open_outputs(dir);
+  }
+  void write_series(long step, double time) override {
+    if (body_) body_->write_series(step, time);
+  }
+  std::string body_summary() const override { return body_ ? body_->summary() : ""; }
+  std::string failure() const override { return body_ ? body_->failure() : ""; }
 
   void fields(lbm::FlowField& out) override {
     const lbm::Block& b = solver_.block();
@@ -115,7 +130,10 @@ class TwoPhaseModel final : public Model {
     p.sigma = v.sigma_lattice;
     p.phase.mobility = tp.mobility;
     p.phase.width = tp.width;
-    for (int k = 0; k < 6; ++k) p.phase.contact_angle[std::size_t(k)] = c.faces[k].contact_angle * M_PI / 180.0;
+    for (int k = 0; k < 6; ++k) {
+      p.phase.contact_angle[std::size_t(k)] = c.faces[k].contact_angle * M_PI / 180.0;
+      p.phase.face_phase[std::size_t(k)] = c.faces[k].inflow_outflow ? c.faces[k].phase : 0.0;
+    }
     p.les = tp.les_model == "vreman"        ? lbm::LesModel::vreman
             : tp.les_model == "smagorinsky" ? lbm::LesModel::smagorinsky
                                             : lbm::LesModel::none;
@@ -133,6 +151,7 @@ class TwoPhaseModel final : public Model {
   }
 
   Solver solver_;
+  std::unique_ptr<BodyCoupling<Solver>> body_;
 };
 
 }  // namespace leap::drivers

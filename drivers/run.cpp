@@ -63,6 +63,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
 
   auto model = make_model(c, conv);
   if (const std::string note = model->start_note(); !note.empty()) log.print(note);
+  model->open_outputs(out);
   const lbm::Faces faces = lattice_faces(c, u);
   auto measure = [&](const lbm::FlowField& f) {
     Diagnostics d = diagnose(f, u, faces);
@@ -76,6 +77,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   model->fields(field);
   const Diagnostics d0 = measure(field);
   series.write(0, 0.0, d0);
+  model->write_series(0, 0.0);
   fields.write(0, 0.0, field);
   Diagnostics last = d0;
 
@@ -97,11 +99,14 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       model->fields(field);
       last = measure(field);
       series.write(n, n * u.dt, last);
+      model->write_series(n, n * u.dt);
       const bool phi_bad = c.two_phase && (last.phi_min < -0.05 || last.phi_max > 1.05);  // issue 3 guard
-      if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity || phi_bad) {
+      const std::string model_failure = model->failure();
+      if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity || phi_bad || !model_failure.empty()) {
         const auto& w = last.worst_cell;
         status = "blow_up";
-        message = fmt::format(
+        if (!model_failure.empty()) message = fmt::format("blow-up at step {} (t = {:.6g} s): {}", n, n * u.dt, model_failure);
+        else message = fmt::format(
             "blow-up at step {} (t = {:.6g} s): {} at cell ({}, {}, {}), position ({:.4g}, {:.4g}, {:.4g}) m", n, n * u.dt,
             !last.finite ? std::string("non-finite density or velocity")
             : phi_bad    ? fmt::format("phase field out of [-0.05, 1.05]: min {:.4f}, max {:.4f}", last.phi_min, last.phi_max)
@@ -176,6 +181,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       .add_raw("warnings", warnings)
       .add("fields", std::string("fields.xdmf"))
       .add("series", std::string("series.csv"));
+  if (const std::string b = model->body_summary(); !b.empty()) s.add_raw("body", b);
   std::ofstream(out / "summary.json") << s.str() << "\n";
   return status == "completed" ? 0 : 3;
 }

@@ -83,6 +83,16 @@ Conversion derive_conversion(const CaseSpec& c) {
     v.warnings.push_back(fmt::format("tau = {:.3f} > 3: bounce-back walls lose accuracy; reduce dt", v.tau));
   if (v.acceleration_lattice > 1e-3)
     v.warnings.push_back(fmt::format("body-force acceleration {:.2e} in lattice units is large (> 1e-3)", v.acceleration_lattice));
+  if (c.body) {
+    const double sp = std::sqrt(c.body->velocity[0] * c.body->velocity[0] + c.body->velocity[1] * c.body->velocity[1] +
+                                c.body->velocity[2] * c.body->velocity[2]);
+    if (sp > c.peak_speed * (1 + 1e-12))
+      v.warnings.push_back(fmt::format("the body starts at {:.6g} m/s, faster than [time] peak_speed = {} m/s", sp, c.peak_speed));
+    const auto bb = c.body->shape->bounds();
+    if ((bb.hi - bb.lo).minCoeff() < 4 * c.dx)
+      v.warnings.push_back(fmt::format("the body is {:.2f} cells thick: direct forcing needs several cells across a body",
+                                       (bb.hi - bb.lo).minCoeff() / c.dx));
+  }
   for (int k = 0; k < 6; ++k) {
     const auto& w = c.faces[k].velocity;
     const double s = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -115,6 +125,19 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
     for (int k = 0; k < 6; ++k)
       if (c.faces[k].contact_angle != 90)
         s += fmt::format("wetting     {}: contact angle {} degrees\n", lbm::face_name(k), c.faces[k].contact_angle);
+  }
+  if (c.body) {
+    const BodySpec& b = *c.body;
+    const body::MassProperties mp = b.shape->mass_properties();
+    const auto bb = b.shape->bounds();
+    const double size = (bb.hi - bb.lo).maxCoeff();
+    s += fmt::format("body        {}, density {:g} kg/m^3 -> mass {:.6g} kg, volume {:.6g} m^3, {:.1f} cells across\n",
+                     b.shape->describe(), b.density, b.density * mp.volume, mp.volume, size / u.dx);
+    s += fmt::format("            at ({:.6g}, {:.6g}, {:.6g}) m, velocity ({:.6g}, {:.6g}, {:.6g}) m/s, contact angle {:g} degrees\n",
+                     b.position[0], b.position[1], b.position[2], b.velocity[0], b.velocity[1], b.velocity[2], b.contact_angle);
+    s += fmt::format("            translation [{}, {}, {}], rotation [{}, {}, {}], {} event(s)\n", b.translation[0],
+                     b.translation[1], b.translation[2], b.rotation[0], b.rotation[1], b.rotation[2], b.events.size());
+    if (!b.mesh_note.empty()) s += "            note: " + b.mesh_note + "\n";
   }
   s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",
                    c.peak_speed, v.peak_lattice_velocity, v.mach, v.reynolds_cell);

@@ -26,6 +26,7 @@
 #include "lbm/boundary.hpp"
 #include "lbm/descriptors.hpp"
 #include "lbm/populations.hpp"
+#include "lbm/solid.hpp"
 #include "lbm/static_for.hpp"
 #include "lbm/stream_collide.hpp"
 
@@ -37,6 +38,8 @@ struct PhaseFieldParams {
   // Contact angle (radians, through the water) per face, in lbm::Faces order (x_min, x_max, ...);
   // used on wall faces (no_slip, moving_wall) only.
   std::array<double, 6> contact_angle{M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2, M_PI / 2};
+  // Per face: phi carried in or out by the face velocity (velocity faces); 0 on walls (no flux).
+  std::array<double, 6> face_phase{0, 0, 0, 0, 0, 0};
 };
 
 // The ghost value that imposes the wetting condition, with E = exp(-4 s / W), s the sum of
@@ -51,7 +54,7 @@ template <class D, class T>
 class AllenCahn {
  public:
   AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
-      : block_(b), params_(p), h_(b), links_(make_links(b, faces)), ghosts_(make_ghost_map(b, faces, p)),
+      : block_(b), params_(p), h_(b), links_(make_links(b, faces, p)), ghosts_(make_ghost_map(b, faces, p)),
         off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {}
 
   const lbm::Block& block() const { return block_; }
@@ -81,14 +84,31 @@ class AllenCahn {
     update_phi();
   }
 
-  // sum of phi over the interior: conserved to round-off in closed and periodic boxes.
+  // sum of phi over the interior: conserved to round-off in closed and periodic boxes. Solid cells
+  // count with their transported phi (sum h), not the wetting value their stencils see.
   double total() const {
     double s = 0;
     const lbm::Block& b = block_;
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) s += phi_[b.index(x, y, z)];
+    for (std::size_t k = 0; k < solid_ghosts_.size(); ++k) s += transported_[k] - phi_[solid_ghosts_[k].cell];
     return s;
+  }
+
+  // Wetting on immersed bodies (DESIGN 2, 4): a solid cell next to the fluid takes, for the
+  // stencils of its fluid neighbours, the phi of the equilibrium profile meeting the body at its
+  // contact angle: from phi_p interpolated at a probe point a distance L out along the body
+  // normal, phi_s = wetting_ghost(phi_p, exp(-4 L cos(theta) / W)) (the wall rule of the header
+  // with the true normal distance). The populations of solid cells keep transporting their own
+  // phi, so the phase mass stays conserved. Applied after every phi update until replaced.
+  // Cells must be interior cells; the probe stencils may reach into the ghost layer.
+  void set_solid_ghosts(const std::vector<lbm::SolidSurfaceCell>& cells) {
+    for (std::size_t k = 0; k < solid_ghosts_.size(); ++k) phi_[solid_ghosts_[k].cell] = transported_[k];
+    solid_ghosts_ = cells;
+    E_.resize(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) E_[k] = std::exp(-4.0 * cells[k].distance * cells[k].cos_theta / params_.width);
+    apply_solid_ghosts();
   }
 
  private:
@@ -97,7 +117,10 @@ class AllenCahn {
     std::size_t cells;
     double omega, four_over_w;
     [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&h)[D::Q], std::size_t n) const {
-      const double ph = phi[n];
+      // phi = sum h of this cell, the same sum in the same order as update_phi(), so bitwise the
+      // stored phi except in solid cells, whose stored phi is the wetting value (set_solid_ghosts).
+      double ph = 0;
+      lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) { ph += double(h[I]); });
       const double ux = u[n], uy = u[cells + n], uz = u[2 * cells + n];
       const double nx = normal[n], ny = normal[cells + n], nz = normal[2 * cells + n];
       const double src = four_over_w * ph * (1.0 - ph);
@@ -121,8 +144,11 @@ class AllenCahn {
     }
   };
 
-  static lbm::BoundaryLinks make_links(const lbm::Block& b, lbm::Faces faces) {
-    for (auto& f : faces) f.velocity = {0, 0, 0};  // no flux of phi through any wall
+  // No flux of phi through a wall; through a face with a normal velocity (inflow or outflow) the
+  // flux phi_face u.n, by the same bounce-back with the velocity times face_phase.
+  static lbm::BoundaryLinks make_links(const lbm::Block& b, lbm::Faces faces, const PhaseFieldParams& p) {
+    for (int k = 0; k < 6; ++k)
+      for (double& v : faces[std::size_t(k)].velocity) v *= p.face_phase[std::size_t(k)];
     return lbm::make_boundary_links<D>(b, faces);
   }
 
@@ -139,6 +165,21 @@ class AllenCahn {
           phi_[n] = s;
         }
     fill_ghosts();
+    apply_solid_ghosts();
+  }
+
+  void apply_solid_ghosts() {
+    const std::size_t m = solid_ghosts_.size();
+    transported_.resize(m);
+    probe_.resize(m);
+    for (std::size_t k = 0; k < m; ++k) {  // all probes before any write: no order dependence
+      const lbm::SolidSurfaceCell& g = solid_ghosts_[k];
+      double v = 0;
+      for (int i = 0; i < 8; ++i) v += g.weight[std::size_t(i)] * phi_[g.source[std::size_t(i)]];
+      probe_[k] = v;
+      transported_[k] = phi_[g.cell];
+    }
+    for (std::size_t k = 0; k < m; ++k) phi_[solid_ghosts_[k].cell] = wetting_ghost(probe_[k], E_[k]);
   }
 
   // Ghost phi: periodic image, or from the adjacent interior cell: a copy (zero normal gradient)
@@ -206,6 +247,8 @@ class AllenCahn {
   std::vector<Ghost> ghosts_;
   std::array<std::ptrdiff_t, 27> off27_;
   std::vector<double> phi_, normal_;
+  std::vector<lbm::SolidSurfaceCell> solid_ghosts_;
+  std::vector<double> E_, transported_, probe_;  // per solid ghost: wetting factor, its sum h, the probe's phi
 };
 
 }  // namespace leap::freesurface

@@ -178,6 +178,19 @@ class TwoPhase {
     return out;
   }
 
+  // The first moment j = sum c_i g_i of the populations at the current time level (the momentum
+  // per unit density the next collision starts from, without its half force) at padded cell n.
+  // Call prepare_read() once before a batch of reads.
+  void prepare_read() { lbm::prepare_incoming(g_, links_); }
+  std::array<double, 3> population_momentum(std::size_t n) const {
+    std::array<double, 3> j{0, 0, 0};
+    for (int i = 1; i < Dg::Q; ++i) {
+      const double f = double(lbm::incoming(g_, i, n));
+      for (int a = 0; a < 3; ++a) j[std::size_t(a)] += Dg::c[i][a] * f;
+    }
+    return j;
+  }
+
   // Pressure p = p* rho c_s^2 (lattice units) on the padded block.
   std::vector<double> pressure() {
     std::vector<double> p = pressure_star();
@@ -187,6 +200,13 @@ class TwoPhase {
   }
 
   long steps_done() const { return steps_; }
+
+  // Immersed bodies: the solid field the next steps force towards (nullptr: none). The owner fills
+  // it before each step and reads the force density the step wrote into it.
+  void set_solid(lbm::SolidField* s) { solid_ = s; }
+  AllenCahn<Dh, T>& phase() { return phase_; }
+  // Density of the mixture at padded cell n (phi clamped).
+  double density_at(std::size_t n) const { return params_.density(phase_.phi()[n]); }
   // The capillary start's solve (iterations 0 when there was none).
   const PoissonResult& capillary_start() const { return capillary_start_; }
 
@@ -237,9 +257,17 @@ class TwoPhase {
       e[a] = 1;
       les.off[2 * a + 1] = block_.offset(e);
     }
-    const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>> op{
-        iface, les, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk};
-    lbm::collide_stream<Dg, T>(g_, links_, op);
+    if (solid_) {
+      const lbm::DirectForcing df{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(),
+                                  block_.padded_cells()};
+      const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>, lbm::DirectForcing> op{
+          iface, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk};
+      lbm::collide_stream<Dg, T>(g_, links_, op);
+    } else {
+      const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>> op{
+          iface, les, {}, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk};
+      lbm::collide_stream<Dg, T>(g_, links_, op);
+    }
   }
 
   // Ghost velocities for the LES gradient: u_g = m u_src + o per component. Periodic: the image;
@@ -294,6 +322,7 @@ class TwoPhase {
   double sigma_factor_;
   std::array<bool, 3> periodic_{};
   PoissonResult capillary_start_;
+  lbm::SolidField* solid_ = nullptr;
   long steps_ = 0;
 };
 

@@ -31,12 +31,15 @@
 // eddy viscosity (les.hpp) from a second policy that reads the last step's velocity u_in. The new
 // velocity goes to u_out, a separate field, so that no cell reads a neighbour's already updated u
 // (results independent of the thread count and sweep order).
+// Immersed bodies (solid.hpp): after the two iterations, the direct forcing a_b = B (u_s - u*),
+// u* = j + a, joins the acceleration, and rho a_b is stored as the force density on the fluid.
 #include <array>
 #include <cstddef>
 
 #include "central_moment.hpp"
 #include "descriptors.hpp"
 #include "les.hpp"
+#include "solid.hpp"
 #include "static_for.hpp"
 
 namespace leap::lbm {
@@ -49,10 +52,11 @@ struct InterfaceCell {
   double nu;            // local kinematic viscosity (lattice units)
 };
 
-template <class D, class T, class Interface, class Turbulence = EddyViscosity<LesModel::none>>
+template <class D, class T, class Interface, class Turbulence = EddyViscosity<LesModel::none>, class Solid = NoSolid>
 struct VelocityBasedCollision {
   Interface interface;
   Turbulence turbulence;
+  Solid solid;
   const double* u_in;  // last step's velocity on the padded block, component a at [a * cells + n]
   double* u_out;       // this step's velocity (same layout)
   std::size_t cells;
@@ -81,6 +85,16 @@ struct VelocityBasedCollision {
       }
 #pragma GCC unroll 3
       for (int a = 0; a < 3; ++a) v[a] = j[a] + 0.5 * acc_[a];
+    }
+    if constexpr (Solid::active) {
+      const double b = solid.fraction[n];
+#pragma GCC unroll 3
+      for (int a = 0; a < 3; ++a) {
+        const double ab = b * (solid.velocity[a * solid.cells + n] - (j[a] + acc_[a]));
+        acc_[a] += ab;
+        v[a] = j[a] + 0.5 * acc_[a];
+        solid.force[a * solid.cells + n] = ic.rho * ab;
+      }
     }
     double f[D::Q];
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = double(g[I]) - p * D::w[I]; });

@@ -1,5 +1,6 @@
 # Unit tests (GoogleTest) and output checks, run by ctest.
 add_executable(leap_tests
+  test_body_coupling.cpp
   test_boundary.cpp
   test_capillary_pressure.cpp
   test_case_file.cpp

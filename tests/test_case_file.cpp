@@ -181,3 +181,46 @@ TEST(CaseFile, SizeMustBeWholeMultipleOfDx) {
   EXPECT_NE(e.find("[domain] size"), std::string::npos) << e;
   EXPECT_NE(e.find("whole multiple"), std::string::npos) << e;
 }
+
+TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
+  const std::string tp = replace(kValid, "[fluid]\nkinematic_viscosity = 1e-6\n",
+                                 "[fluids]\nwater = { density = 1000.0, dynamic_viscosity = 1e-3 }\n"
+                                 "air = { density = 1.2, dynamic_viscosity = 1.8e-5 }\nsurface_tension = 1e-5\n") +
+                         "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n";
+  const std::string sphere = "[body]\nshape = \"sphere\"\nradius = 0.002\ndensity = 1140.0\nposition = [0.004, 0.004, 0.0005]\n";
+  EXPECT_EQ(error_of("body_ok", tp + sphere), "");
+  const fs::path dir = write_case("body_read", tp + sphere + "contact_angle = 120.0\ntranslation = [\"fixed\", \"free\", \"fixed\"]\n"
+                                                              "events = [{ name = \"down\", axis = \"y\", level = 0.001, direction = \"down\" }]\n");
+  const CaseSpec c = read_case(dir);
+  ASSERT_TRUE(c.body);
+  EXPECT_EQ(c.body->translation[0], "fixed");
+  EXPECT_EQ(c.body->events.size(), 1u);
+  EXPECT_EQ(c.body->events[0].direction, -1);
+  EXPECT_NEAR(c.body->shape->mass_properties().volume, 4.0 / 3.0 * M_PI * 8e-9, 1e-20);
+  // Missing key, bad position, a fixed axis with a velocity, an unknown key, a body in a one-fluid case.
+  const std::string miss = error_of("body_miss", tp + "[body]\nshape = \"sphere\"\ndensity = 1.0\nposition = [0.004, 0.004, 0.0005]\n");
+  EXPECT_NE(miss.find("radius"), std::string::npos) << miss;
+  const std::string out = error_of("body_out", tp + replace(sphere, "[0.004, 0.004, 0.0005]", "[0.004, 0.1, 0.0005]"));
+  EXPECT_NE(out.find("must lie in the domain"), std::string::npos) << out;
+  const std::string fixed = error_of("body_fixed", tp + sphere + "translation = [\"fixed\", \"free\", \"free\"]\nvelocity = [1.0, 0, 0]\n");
+  EXPECT_NE(fixed.find("fixed"), std::string::npos) << fixed;
+  const std::string unknown = error_of("body_key", tp + sphere + "colour = \"red\"\n");
+  EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
+  const std::string one = error_of("body_one", std::string(kValid) + sphere);
+  EXPECT_NE(one.find("two-phase"), std::string::npos) << one;
+  // A mesh that is not watertight is refused with the file, the key, the line and the counts.
+  const std::string mesh_body = "[body]\nshape = \"mesh\"\nfile = \"" + std::string(LEAP_TEST_DATA) +
+                                "/meshes/atlantis_dolphin_rest.obj\"\nscale = 1e-6\ndensity = 1000.0\nposition = [0.004, 0.004, 0.0005]\n";
+  const std::string open = error_of("body_mesh", tp + mesh_body);
+  EXPECT_NE(open.find("file"), std::string::npos) << open;
+  EXPECT_NE(open.find("29 boundary edges"), std::string::npos) << open;
+  EXPECT_TRUE(std::regex_search(open, std::regex(":[0-9]+:"))) << open;
+  const std::string missing = error_of("body_nomesh", tp + replace(mesh_body, "atlantis_dolphin_rest.obj", "nothing.stl"));
+  EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;
+  EXPECT_EQ(error_of("body_fish", tp + replace(replace(mesh_body, "atlantis_dolphin_rest.obj", "blub_fish_low_resolution.obj"),
+                                               "scale = 1e-6", "scale = 1e-3")), "");
+  // Velocity (inflow/outflow) faces: normal velocity only.
+  const std::string vf = error_of("vface", replace(tp, "x_min = \"periodic\"\nx_max = \"periodic\"",
+                                                   "x_min = { type = \"velocity\", velocity = [0.01, 0.001, 0] }\nx_max = \"free_slip\""));
+  EXPECT_NE(vf.find("normal to the face only"), std::string::npos) << vf;
+}

@@ -9,6 +9,11 @@ R = 16.) The pressure starts balanced ([initial] pressure = "balanced", the defa
 equilibrium instead of reaching it through a start-up wave. Required: |Delta p / (2 sigma / R) - 1| < 2 % at R = 32 cells (issue 3).
 Reported: the same at R = 8 and 16, and the spurious velocity U = max|u| sqrt(rho_water D / sigma)
 (Popinet 2009, J. Comput. Phys. 228, 5838, sec. 4.1).
+Interface width W = 5 cells. At W = 4 the drop settled at +3.5 / +2.1 / +3.0 % (R = 8 / 16 / 32) and the
+bubble at +12.8 / +5.3 / -0.53 %; with W = 5, +4.1 / +1.37 / +1.16 % and +9.5 / +6.3 / +1.35 % (measured
+when the width was chosen; W = 6 gave +1.44 % for the drop at R = 16). The error at ratio 833 is that of the
+discrete static balance across the interface (it does not depend on tau or the mobility), and it falls
+with the number of cells across the interface; docs/two-phase.md.
 """
 import os
 import sys
@@ -22,7 +27,7 @@ CASE = os.path.join(common.VALIDATION_DIR, "laplace")
 R = 1.0e-6          # m (case.toml)
 SIGMA = 0.0728      # N/m (case.toml)
 RHO_W = 1000.0      # kg/m^3
-W = 4.0             # cells (case.toml [interface] width)
+W = 5.0             # cells (case.toml [interface] width)
 TOL = 0.02          # issue tolerance at R = 32 cells
 SOURCE = "Young-Laplace, Delta p = 2 sigma / R"
 

@@ -1,0 +1,235 @@
+#pragma once
+// One immersed body coupled to the two-phase solver (DESIGN 4 and 5):
+//   stage 1 (before the fluid step): map the body at t^n onto the grid (B, u_s, the wetting
+//     cells of the phase field) and take the fluid momentum inside the body, M^n = sum B rho j,
+//     with j the first moment of the populations (what the collision starts from);
+//   stage 3: the hydrodynamic step forces the fluid towards u_s and stores rho a_b per cell;
+//   stage 4: the hydrodynamic load on the body, with the internal-fluid terms of Kempe & Froehlich
+//     (2012, J. Comput. Phys. 231, 3663, eq. 18-19),
+//       F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum B rho) g,  M^{n+1} over the same map,
+//     the sum of the forcing's reaction, the rate of change of the momentum of the fluid inside
+//     the body, and minus the weight of that fluid (gravity acts on it in the fluid step, the
+//     body's own weight is added by the rigid-body equations); the torque about x_G likewise with
+//     r x. Both sums are over the same map, in increasing cell order (thread-independent). Then
+//     CVODE advances the body over the step with the load held constant.
+// With j (not the half-force velocity u = j + a / 2) in M, the momentum of the fluid outside the
+// body plus the body's is conserved exactly where the fluid density is uniform: streaming conserves
+// momentum, so sum over all cells of rho (j^{n+1} - j^n) = sum rho a_b, of which the inside takes
+// M^{n+1} - M^n. Measured with u in M instead: a sphere of density 1.14 launched through still water
+// lost 49 % of its speed in the first step (half the internal fluid's momentum went missing).
+// Outputs: body.csv (position, quaternion, Tait-Bryan angles, velocity, angular velocity,
+// hydrodynamic force and torque at each series output) and events.csv (each root-function event
+// with its time and state, flushed when it happens).
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "body/immersed_body.hpp"
+#include "case_spec.hpp"
+#include "output.hpp"
+#include "units.hpp"
+
+namespace leap::drivers {
+
+template <class Solver>
+class BodyCoupling {
+ public:
+  BodyCoupling(const CaseSpec& c, const Conversion& v, Solver& solver) : solver_(solver), units_(v.units) {
+    const BodySpec& b = *c.body;
+    grid_.block = solver.block();
+    grid_.origin = body::Vec3(c.origin[0], c.origin[1], c.origin[2]);
+    grid_.dx = v.units.dx;
+    grid_.dt = v.units.dt;
+    gravity_si_ = body::Vec3(c.acceleration[0], c.acceleration[1], c.acceleration[2]);
+    for (int a = 0; a < 3; ++a) g_lat_[a] = v.units.acceleration_to_lattice(c.acceleration[a]);
+    body::RigidBodyState s;
+    s.x = body::Vec3(b.position[0], b.position[1], b.position[2]);
+    s.q = Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]).normalized();
+    const body::MassProperties mp = b.shape->mass_properties();
+    const double m = b.density * mp.volume;
+    const Eigen::Matrix3d R = s.q.toRotationMatrix();
+    s.P = m * body::Vec3(b.velocity[0], b.velocity[1], b.velocity[2]);
+    s.L = R * (b.density * mp.inertia) * R.transpose() * body::Vec3(b.angular_velocity[0], b.angular_velocity[1], b.angular_velocity[2]);
+    body_ = std::make_unique<body::ImmersedBody>(b.shape, b.density, b.contact_angle * M_PI / 180.0, s, 0.0, gravity_si_);
+    auto dof = [](const std::string& d) {
+      return d == "fixed" ? body::Dof::fixed : d == "prescribed" ? body::Dof::prescribed : body::Dof::free;
+    };
+    for (int a = 0; a < 3; ++a) {
+      const double vel = b.velocity[a], om = b.angular_velocity[a];
+      body_->dynamics().set_translation(a, dof(b.translation[a]), [vel](double) { return vel; });
+      body_->dynamics().set_rotation(a, dof(b.rotation[a]), [om](double) { return om; });
+    }
+    for (const BodyEventSpec& e : b.events) body_->dynamics().add_event({e.name, e.axis, e.level, e.direction});
+    const std::size_t N = grid_.block.padded_cells();
+    field_.resize(N);
+    map();
+    solver_.set_solid(&field_);
+  }
+
+  // The initial fluid velocity inside the body is the body's (blended by B over the surface cells),
+  // so that the internal fluid does not start as extra mass to be accelerated. ux, uy, uz: interior
+  // cells, x fastest, lattice units.
+  static void initial_velocity(const CaseSpec& c, const Units& u, std::vector<double>& ux, std::vector<double>& uy,
+                               std::vector<double>& uz) {
+    const BodySpec& b = *c.body;
+    const body::MassProperties mp = b.shape->mass_properties();
+    const Eigen::Quaterniond q = Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]).normalized();
+    const body::Vec3 xg(b.position[0], b.position[1], b.position[2]), V(b.velocity[0], b.velocity[1], b.velocity[2]);
+    const body::Vec3 W(b.angular_velocity[0], b.angular_velocity[1], b.angular_velocity[2]);
+    for (int z = 0; z < c.cells[2]; ++z)
+      for (int y = 0; y < c.cells[1]; ++y)
+        for (int x = 0; x < c.cells[0]; ++x) {
+          const body::Vec3 p(c.origin[0] + (x + 0.5) * c.dx, c.origin[1] + (y + 0.5) * c.dx, c.origin[2] + (z + 0.5) * c.dx);
+          const double B = body::solid_fraction(b.shape->signed_distance(q.conjugate() * (p - xg) + mp.centroid), c.dx);
+          if (B <= 0) continue;
+          const body::Vec3 us = V + W.cross(p - xg);
+          const std::size_t k = (std::size_t(z) * std::size_t(c.cells[1]) + std::size_t(y)) * std::size_t(c.cells[0]) + std::size_t(x);
+          ux[k] = (1 - B) * ux[k] + B * u.velocity_to_lattice(us[0]);
+          uy[k] = (1 - B) * uy[k] + B * u.velocity_to_lattice(us[1]);
+          uz[k] = (1 - B) * uz[k] + B * u.velocity_to_lattice(us[2]);
+        }
+  }
+
+  const body::ImmersedBody& body() const { return *body_; }
+  const lbm::SolidField& field() const { return field_; }
+
+  // Stage 1: the body at t^n on the grid, and the fluid momentum inside it.
+  void before_step() {
+    map();
+    inside_before_ = inside_momentum();
+  }
+
+  // Stage 4: the load from the step just taken, then the body over [t^n, t^n + dt].
+  void after_step() {
+    const std::size_t N = grid_.block.padded_cells();
+    const Inside after = inside_momentum();
+    body::Vec3 F = body::Vec3::Zero(), T = body::Vec3::Zero();
+    for (std::size_t n : field_.cells) {
+      const body::Vec3 f(field_.force[n], field_.force[N + n], field_.force[2 * N + n]);
+      F -= f;
+      T -= lattice_arm(n).cross(f);
+    }
+    const body::Vec3 g(g_lat_[0], g_lat_[1], g_lat_[2]);
+    F += after.momentum - inside_before_.momentum - after.mass * g;
+    T += after.angular - inside_before_.angular - after.weight_moment_arm.cross(g);
+    const double fs = units_.rho0 * std::pow(units_.dx, 4) / (units_.dt * units_.dt);
+    force_ = F * fs;
+    torque_ = T * fs * units_.dx;
+    const body::Loads loads{force_, torque_};
+    const auto hits = body_->dynamics().advance(units_.dt, [&](double, const body::RigidBodyState&) { return loads; });
+    for (const auto& h : hits) {
+      events_.push_back(h);
+      if (events_file_) {
+        events_file_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", h.name, h.time, h.state.x[0],
+                                    h.state.x[1], h.state.x[2], h.state.P[0] / body_->dynamics().mass(),
+                                    h.state.P[1] / body_->dynamics().mass(), h.state.P[2] / body_->dynamics().mass());
+        events_file_.flush();
+      }
+    }
+    check_inside_domain();
+  }
+
+  void open_outputs(const std::filesystem::path& dir) {
+    series_.open(dir / "body.csv");
+    series_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
+               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n";
+    events_file_.open(dir / "events.csv");
+    events_file_ << "event,time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
+    events_file_.flush();
+  }
+
+  void write_series(long step, double t) {
+    if (!series_) return;
+    const auto& d = body_->dynamics();
+    const auto& s = d.state();
+    const body::Vec3 v = d.velocity(), w = d.angular_velocity();
+    // Tait-Bryan angles x-y'-z'' (roll, pitch, yaw) of the body-to-world rotation.
+    const body::Vec3 e = s.q.toRotationMatrix().eulerAngles(2, 1, 0) * (180.0 / M_PI);
+    series_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
+                           "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+                           step, t, s.x[0], s.x[1], s.x[2], s.q.w(), s.q.x(), s.q.y(), s.q.z(), e[2], e[1], e[0], v[0], v[1],
+                           v[2], w[0], w[1], w[2], force_[0], force_[1], force_[2], torque_[0], torque_[1], torque_[2]);
+    series_.flush();
+  }
+
+  std::string summary() const {
+    const auto& d = body_->dynamics();
+    const auto& s = d.state();
+    const body::Vec3 v = d.velocity();
+    JsonObject j;
+    j.add("shape", body_->shape().describe())
+        .add("mass_kg", d.mass())
+        .add("volume_m3", body_->volume())
+        .add_raw("position_m", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", s.x[0], s.x[1], s.x[2]))
+        .add_raw("velocity_m_s", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", v[0], v[1], v[2]))
+        .add_raw("hydrodynamic_force_N", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", force_[0], force_[1], force_[2]))
+        .add("covered_cells", long(field_.cells.size()))
+        .add("events", long(events_.size()));
+    return j.str(2);
+  }
+
+  const std::string& failure() const { return failure_; }
+
+ private:
+  struct Inside {
+    body::Vec3 momentum = body::Vec3::Zero(), angular = body::Vec3::Zero(), weight_moment_arm = body::Vec3::Zero();
+    double mass = 0;
+  };
+
+  void map() {
+    field_.clear();
+    body_->map(grid_, field_);
+    solver_.phase().set_solid_ghosts(field_.surface);
+  }
+
+  body::Vec3 lattice_arm(std::size_t n) const {  // r = x_cell - x_G in cells
+    const lbm::Block& b = grid_.block;
+    const long sx = long(b.sx()), sxy = long(b.sxy());
+    const long z = long(n) / sxy - 1, y = (long(n) % sxy) / sx - 1, x = long(n) % sx - 1;
+    const body::Vec3 c = grid_.origin + grid_.dx * body::Vec3(x + 0.5, y + 0.5, z + 0.5);
+    return (c - body_->dynamics().state().x) / grid_.dx;
+  }
+
+  Inside inside_momentum() {
+    solver_.prepare_read();
+    Inside r;
+    for (std::size_t n : field_.cells) {
+      const double m = field_.fraction[n] * solver_.density_at(n);
+      const std::array<double, 3> j = solver_.population_momentum(n);
+      const body::Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n);
+      r.momentum += m * un;
+      r.angular += m * arm.cross(un);
+      r.weight_moment_arm += m * arm;
+      r.mass += m;
+    }
+    return r;
+  }
+
+  void check_inside_domain() {
+    const body::Vec3 x = body_->dynamics().state().x;
+    const lbm::Block& b = grid_.block;
+    const int n[3] = {b.nx, b.ny, b.nz};
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(x[a]) || x[a] < grid_.origin[a] || x[a] > grid_.origin[a] + n[a] * grid_.dx)
+        failure_ = fmt::format("the body's centre of mass left the domain at ({:.4g}, {:.4g}, {:.4g}) m", x[0], x[1], x[2]);
+  }
+
+  Solver& solver_;
+  Units units_;
+  body::Grid grid_;
+  body::Vec3 gravity_si_;
+  double g_lat_[3] = {0, 0, 0};
+  std::unique_ptr<body::ImmersedBody> body_;
+  lbm::SolidField field_;
+  Inside inside_before_;
+  body::Vec3 force_ = body::Vec3::Zero(), torque_ = body::Vec3::Zero();  // SI, last step
+  std::vector<body::EventHit> events_;
+  std::ofstream series_, events_file_;
+  std::string failure_;
+};
+
+}  // namespace leap::drivers

@@ -1,0 +1,70 @@
+#pragma once
+// Immersed solids on the grid (DESIGN 4), as the hydrodynamics sees them: per cell the solid
+// fraction B in [0, 1] and the solid's velocity u_s (lattice units), filled by body/ each step,
+// and the force density the direct forcing exerted on the fluid, written back by the kernel.
+// Direct forcing (the K -> 0 limit of the paper's penalization (10)): with u* = j + a the
+// velocity the collision would leave in the populations without the body (j the first moment,
+// a the acceleration of all other forces), the body adds the acceleration
+//   a_b = B (u_s - u*),
+// so that a covered cell (B = 1) leaves the collision with exactly u_s. DESIGN 4's probe found that
+// this choice, unlike the one that sets the half-step velocity to u_s (a_b = 2 B (u_s - u*)), does
+// not drive a period-2 oscillation of a free body. The force density on the fluid is rho a_b; the
+// body feels minus its sum (plus the internal-fluid terms, body/).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace leap::lbm {
+
+// A solid cell next to the fluid (signed distance -2 < psi < 0 cells), where the phase field takes
+// the wetting value (freesurface/allen_cahn.hpp): the trilinear stencil of the probe point
+// x + L n, L = 2 - psi cells out along the body's outward normal n (so that every stencil cell is
+// fluid, psi > 2 - sqrt(3)), and the body's contact angle.
+struct SolidSurfaceCell {
+  std::size_t cell;
+  std::array<std::size_t, 8> source;
+  std::array<double, 8> weight;
+  double distance;   // L, cells
+  double cos_theta;  // contact angle through the water
+};
+
+struct SolidField {
+  std::vector<double> fraction;   // B per padded cell
+  std::vector<double> velocity;   // u_s, component a at [a * cells + n]
+  std::vector<double> force;      // rho a_b on the fluid, written by the kernel, [a * cells + n]
+  std::vector<std::size_t> cells;  // the padded indices with B > 0, increasing (fixed-order sums)
+  std::vector<SolidSurfaceCell> surface;
+
+  void resize(std::size_t padded) {
+    fraction.assign(padded, 0.0);
+    velocity.assign(3 * padded, 0.0);
+    force.assign(3 * padded, 0.0);
+    cells.clear();
+    surface.clear();
+  }
+  // Resets the cells of the last map (cheaper than clearing the whole block each step).
+  void clear() {
+    const std::size_t N = fraction.size();
+    for (std::size_t n : cells) {
+      fraction[n] = 0;
+      for (int a = 0; a < 3; ++a) velocity[a * N + n] = force[a * N + n] = 0;
+    }
+    cells.clear();
+    surface.clear();
+  }
+};
+
+// Kernel policies: NoSolid compiles to nothing; DirectForcing applies a_b.
+struct NoSolid {
+  static constexpr bool active = false;
+};
+
+struct DirectForcing {
+  static constexpr bool active = true;
+  const double* fraction;
+  const double* velocity;
+  double* force;
+  std::size_t cells;
+};
+
+}  // namespace leap::lbm

@@ -1,0 +1,157 @@
+// The body coupling through the whole driver path (case file -> model -> steps): buoyancy of a
+// fixed sphere in still water and in still air against Archimedes, and a free sphere launched
+// through water: no period-2 oscillation of its velocity (DESIGN 4), and the momentum of fluid and
+// body together conserved in a periodic box.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "drivers/case_spec.hpp"
+#include "drivers/model.hpp"
+#include "drivers/units.hpp"
+
+using namespace leap::drivers;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / ("leap_body_test_" + name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << text;
+  return dir;
+}
+
+std::array<double, 3> json_vec(const std::string& json, const std::string& key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]");
+  EXPECT_TRUE(std::regex_search(json, m, re)) << json;
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
+}
+
+// 20^3 cells of 1 mm, a sphere of radius 5 mm at the centre, water (or air) everywhere; dt = 1e-4 s
+// (gravity 9.8e-5 in lattice units).
+std::string still_case(const std::string& fluid_region, const std::string& body_extra) {
+  return R"([case]
+name = "b"
+[domain]
+cells = [20, 20, 20]
+dx = 0.001
+[fluids]
+water = { density = 1000.0, dynamic_viscosity = 1e-3 }
+air = { density = 1.2, dynamic_viscosity = 1.87e-5 }
+surface_tension = 0.0
+[time]
+peak_speed = 0.001
+dt = 1e-4
+end_time = 1.0
+[lattice]
+velocity_set = "D3Q27"
+[forcing]
+acceleration = [0.0, -9.81, 0.0]
+[boundary]
+x_min = "no_slip"
+x_max = "no_slip"
+y_min = "no_slip"
+y_max = "no_slip"
+z_min = "no_slip"
+z_max = "no_slip"
+[initial.water]
+shapes = [)" + fluid_region + R"(]
+[body]
+shape = "sphere"
+radius = 0.005
+density = 1140.0
+position = [0.01, 0.01, 0.01]
+)" + body_extra;
+}
+
+}  // namespace
+
+TEST(BodyCoupling, FixedSphereFeelsArchimedesBuoyancy) {
+  const double V = 4.0 / 3.0 * M_PI * std::pow(0.005, 3), g = 9.81;
+  const std::string fixed = "translation = [\"fixed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n";
+  struct Fluid {
+    const char* name;
+    std::string region;
+    double rho;
+  };
+  for (const Fluid& f : {Fluid{"water", "{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }", 1000.0},
+                         Fluid{"air", "{ type = \"box\", min = [-1.0, -2.0, -1.0], max = [1.0, -1.0, 1.0] }", 1.2}}) {
+    const CaseSpec c = read_case(write_case(std::string("buoy_") + f.name, still_case(f.region, fixed)));
+    const Conversion v = derive_conversion(c);
+    auto model = make_model(c, v);
+    for (int n = 0; n < 40; ++n) model->step();
+    const auto F = json_vec(model->body_summary(), "hydrodynamic_force_N");
+    // Archimedes: rho_fluid V g upward. The covered volume sum B dx^3 of a 10-cell sphere is within
+    // 1% of 4/3 pi R^3 (the solid fraction is exact for a plane cut, the sphere's curvature is not).
+    EXPECT_NEAR(F[1] / (f.rho * V * g), 1.0, 0.02) << f.name;
+    EXPECT_LT(std::abs(F[0]) + std::abs(F[2]), 1e-3 * f.rho * V * g) << f.name;
+  }
+}
+
+// Momentum of the fluid outside the body (fields are in lattice units) plus the body's.
+double system_momentum(Model& model, const Conversion& v, double body_mass) {
+  leap::lbm::FlowField f;
+  model.fields(f);
+  const auto x = json_vec(model.body_summary(), "position_m");
+  double P = body_mass * json_vec(model.body_summary(), "velocity_m_s")[0];
+  for (int z = 0; z < f.nz; ++z)
+    for (int y = 0; y < f.ny; ++y)
+      for (int xx = 0; xx < f.nx; ++xx) {
+        const double dxp = (xx + 0.5) * 0.001 - x[0], dyp = (y + 0.5) * 0.001 - x[1], dzp = (z + 0.5) * 0.001 - x[2];
+        const double psi = (std::sqrt(dxp * dxp + dyp * dyp + dzp * dzp) - 0.005) / 0.001;
+        const double B = std::clamp(0.5 - psi, 0.0, 1.0);
+        const std::size_t k = f.index(xx, y, z);
+        P += (1 - B) * v.units.density_to_si(f.rho[k]) * v.units.velocity_to_si(f.ux[k]) * 1e-9;
+      }
+  return P;
+}
+
+// A free sphere (density 1.14 times the fluid's) launched at 0.01 m/s (lattice 0.02) through a
+// still fluid in a periodic box, no gravity. DESIGN 4: the forcing that leaves u_s in the
+// populations must not drive a period-2 oscillation of a free body; fluid plus body momentum is
+// conserved by the internal-fluid term (drift 2% of the initial momentum in the 2D probe).
+TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
+  std::string text = still_case("{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }",
+                                "velocity = [0.01, 0.0, 0.0]\n");
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::string face = std::string(axis) + "_min = \"no_slip\"\n" + axis + "_max = \"no_slip\"\n";
+    text.replace(text.find(face), face.size(), std::string(axis) + "_min = \"periodic\"\n" + axis + "_max = \"periodic\"\n");
+  }
+  text.replace(text.find("acceleration = [0.0, -9.81, 0.0]"), 32, "acceleration = [0.0, 0.0, 0.0]");
+  text.replace(text.find("peak_speed = 0.001\ndt = 1e-4"), 28, "peak_speed = 0.01\nlattice_velocity = 0.02");
+  // mu = 0.05 Pa s: tau = 0.8. At mu = 1e-3 (tau = 0.506) the impulsive start leaves a weakly damped
+  // period-2 ripple in the fluid force even for a prescribed motion (measured); it decays, and the
+  // second run checks that it has gone after 100 steps.
+  for (const char* mu : {"0.05", "1e-3"}) {
+    std::string t = text;
+    t.replace(t.find("dynamic_viscosity = 1e-3"), 24, std::string("dynamic_viscosity = ") + mu);
+    const CaseSpec c = read_case(write_case(std::string("free_") + mu, t));
+    const Conversion v = derive_conversion(c);
+    auto model = make_model(c, v);
+    const double m = 1140.0 * 4.0 / 3.0 * M_PI * std::pow(0.005, 3);
+    const double P0 = system_momentum(*model, v, m);
+    std::vector<double> vel;
+    for (int n = 0; n < 200; ++n) {
+      model->step();
+      vel.push_back(json_vec(model->body_summary(), "velocity_m_s")[0]);
+    }
+    // Period 2: the acceleration changing sign at two consecutive steps. (The box's acoustic modes,
+    // periods of tens of steps, change its sign too, but never twice in a row.)
+    int alternations = 0;
+    const std::size_t first = std::string(mu) == "0.05" ? 3 : 100;
+    for (std::size_t k = first; k < vel.size(); ++k) {
+      const double a0 = vel[k - 2] - vel[k - 3], a1 = vel[k - 1] - vel[k - 2], a2 = vel[k] - vel[k - 1];
+      if (a0 * a1 < 0 && a1 * a2 < 0) ++alternations;
+    }
+    EXPECT_EQ(alternations, 0) << "mu " << mu << ": the body's acceleration alternated in sign " << alternations << " times";
+    EXPECT_LT(vel.back(), 0.01) << mu;
+    EXPECT_GT(vel.back(), 0.0) << mu;
+    EXPECT_NEAR(system_momentum(*model, v, m) / P0, 1.0, 0.02) << "mu " << mu << ": fluid + body momentum";
+  }
+}
