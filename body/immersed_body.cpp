@@ -52,16 +52,16 @@ void ImmersedBody::map(const Grid& g, lbm::SolidField& field) const {
       for (int x = lo[0]; x <= hi[0]; ++x) {
         const Vec3 c = g.origin + g.dx * Vec3(x + 0.5, y + 0.5, z + 0.5);
         const double psi = signed_distance(c) / g.dx;  // cells
-        const double B = solid_fraction(psi, 1.0);
-        if (B <= 0) continue;
+        const double V = solid_fraction(psi, 1.0);
+        if (V <= 0) continue;
         const std::size_t k = b.index(x, y, z);
-        if (field.fraction[k] == 0) field.cells.push_back(k);
-        if (B > field.fraction[k]) {
-          field.fraction[k] = B;
-          const Vec3 us = (U + Om.cross(c - xg)) * to_lattice;
-          for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
-        }
-        if (psi < 0 && psi > -2) {
+        if (field.volume[k] == 0) field.cells.push_back(k);
+        field.volume[k] = std::max(field.volume[k], V);
+        if (psi >= 0) continue;
+        field.fraction[k] = 1;
+        const Vec3 us = (U + Om.cross(c - xg)) * to_lattice;
+        for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
+        if (psi > -2) {
           // Outward normal from the signed distance by central differences over a quarter cell.
           const double h = 0.25 * g.dx;
           Vec3 nrm;
@@ -76,6 +76,9 @@ void ImmersedBody::map(const Grid& g, lbm::SolidField& field) const {
           s.cell = k;
           s.distance = 2.0 - psi;
           s.cos_theta = cos_theta;
+          s.depth = -psi;
+          const Vec3 uw = (U + Om.cross(c - psi * g.dx * nrm - xg)) * to_lattice;
+          s.wall_velocity = {uw[0], uw[1], uw[2]};
           // Probe in cell coordinates (cell centres at integers), trilinear stencil clamped to the padded block.
           const Vec3 q = (c + s.distance * g.dx * nrm - g.origin) / g.dx - Vec3::Constant(0.5);
           int i0[3];

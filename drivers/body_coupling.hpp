@@ -1,12 +1,13 @@
 #pragma once
 // One immersed body coupled to the two-phase solver (DESIGN 4 and 5):
-//   stage 1 (before the fluid step): map the body at t^n onto the grid (B, u_s, the wetting
-//     cells of the phase field) and take the fluid momentum inside the body, M^n = sum B rho j,
-//     with j the first moment of the populations (what the collision starts from);
+//   stage 1 (before the fluid step): map the body at t^n onto the grid (forcing weight, target
+//     velocity with the ghost-cell extrapolation, the wetting cells of the phase field) and take
+//     the fluid momentum inside the body, M^n = sum V rho j, V the solid volume fraction
+//     (lbm/solid.hpp) and j the first moment of the populations (what the collision starts from);
 //   stage 3: the hydrodynamic step forces the fluid towards u_s and stores rho a_b per cell;
 //   stage 4: the hydrodynamic load on the body, with the internal-fluid terms of Kempe & Froehlich
 //     (2012, J. Comput. Phys. 231, 3663, eq. 18-19),
-//       F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum B rho) g,  M^{n+1} over the same map,
+//       F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum V rho) g,  M^{n+1} over the same map,
 //     the sum of the forcing's reaction, the rate of change of the momentum of the fluid inside
 //     the body, and minus the weight of that fluid (gravity acts on it in the fluid step, the
 //     body's own weight is added by the rigid-body equations); the torque about x_G likewise with
@@ -17,6 +18,7 @@
 // momentum, so sum over all cells of rho (j^{n+1} - j^n) = sum rho a_b, of which the inside takes
 // M^{n+1} - M^n. Measured with u in M instead: a sphere of density 1.14 launched through still water
 // lost 49 % of its speed in the first step (half the internal fluid's momentum went missing).
+// A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
 // Outputs: body.csv (position, quaternion, Tait-Bryan angles, velocity, angular velocity,
 // hydrodynamic force and torque at each series output) and events.csv (each root-function event
 // with its time and state, flushed when it happens).
@@ -64,6 +66,19 @@ class BodyCoupling {
       body_->dynamics().set_rotation(a, dof(b.rotation[a]), [om](double) { return om; });
     }
     for (const BodyEventSpec& e : b.events) body_->dynamics().add_event({e.name, e.axis, e.level, e.direction});
+    if (!b.events.empty()) first_event_ = b.events.front();
+    // Symmetry: a body whose centre lies on a free-slip face is one half of a symmetric body (one
+    // quarter on an edge of two such faces), but its mass and inertia are the whole body's. The load
+    // from the part on the grid is then mirrored: doubled per plane, with the components that the
+    // mirror image cancels (the force normal to the plane, the torque in it) set to zero.
+    for (int a = 0; a < 3; ++a)
+      for (int side = 0; side < 2; ++side) {
+        const double plane = c.origin[a] + side * c.cells[a] * c.dx;
+        if (c.faces[2 * a + side].type == lbm::FaceType::free_slip && std::abs(b.position[a] - plane) < 1e-9 * c.dx) {
+          mirror_factor_ *= 2;
+          mirror_[a] = true;
+        }
+      }
     const std::size_t N = grid_.block.padded_cells();
     field_.resize(N);
     map();
@@ -100,6 +115,7 @@ class BodyCoupling {
   // Stage 1: the body at t^n on the grid, and the fluid momentum inside it.
   void before_step() {
     map();
+    ghost_targets();
     inside_before_ = inside_momentum();
   }
 
@@ -117,8 +133,14 @@ class BodyCoupling {
     F += after.momentum - inside_before_.momentum - after.mass * g;
     T += after.angular - inside_before_.angular - after.weight_moment_arm.cross(g);
     const double fs = units_.rho0 * std::pow(units_.dx, 4) / (units_.dt * units_.dt);
-    force_ = F * fs;
-    torque_ = T * fs * units_.dx;
+    force_ = F * fs * mirror_factor_;
+    torque_ = T * fs * units_.dx * mirror_factor_;
+    for (int a = 0; a < 3; ++a)
+      if (mirror_[a]) {
+        force_[a] = 0;
+        for (int o = 0; o < 3; ++o)
+          if (o != a) torque_[o] = 0;
+      }
     const body::Loads loads{force_, torque_};
     const auto hits = body_->dynamics().advance(units_.dt, [&](double, const body::RigidBodyState&) { return loads; });
     for (const auto& h : hits) {
@@ -168,11 +190,19 @@ class BodyCoupling {
         .add_raw("velocity_m_s", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", v[0], v[1], v[2]))
         .add_raw("hydrodynamic_force_N", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", force_[0], force_[1], force_[2]))
         .add("covered_cells", long(field_.cells.size()))
+        .add("symmetry_factor", mirror_factor_)
         .add("events", long(events_.size()));
     return j.str(2);
   }
 
   const std::string& failure() const { return failure_; }
+  // The first event that happened (nullptr before), and the first event of the case file.
+  const body::EventHit* first_event() const {
+    for (const auto& e : events_)
+      if (e.name == first_event_.name) return &e;
+    return nullptr;
+  }
+  const BodyEventSpec& first_event_spec() const { return first_event_; }
 
  private:
   struct Inside {
@@ -184,6 +214,22 @@ class BodyCoupling {
     field_.clear();
     body_->map(grid_, field_);
     solver_.phase().set_solid_ghosts(field_.surface);
+  }
+
+  // Ghost cells (lbm/solid.hpp): u_g = u_w - (u_p - u_w) d / 2, linear through the wall velocity
+  // u_w at the surface and the fluid velocity u_p at the probe 2 cells out (last step's u), d the
+  // cell's depth below the surface.
+  void ghost_targets() {
+    const std::size_t N = grid_.block.padded_cells();
+    const auto& u = solver_.velocity();
+    for (const lbm::SolidSurfaceCell& s : field_.surface) {
+      for (int a = 0; a < 3; ++a) {
+        double up = 0;
+        for (int i = 0; i < 8; ++i) up += s.weight[std::size_t(i)] * u[a * N + s.source[std::size_t(i)]];
+        const double uw = s.wall_velocity[std::size_t(a)];
+        field_.velocity[a * N + s.cell] = uw - (up - uw) * 0.5 * s.depth;
+      }
+    }
   }
 
   body::Vec3 lattice_arm(std::size_t n) const {  // r = x_cell - x_G in cells
@@ -198,7 +244,7 @@ class BodyCoupling {
     solver_.prepare_read();
     Inside r;
     for (std::size_t n : field_.cells) {
-      const double m = field_.fraction[n] * solver_.density_at(n);
+      const double m = field_.volume[n] * solver_.density_at(n);
       const std::array<double, 3> j = solver_.population_momentum(n);
       const body::Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n);
       r.momentum += m * un;
@@ -230,6 +276,9 @@ class BodyCoupling {
   std::vector<body::EventHit> events_;
   std::ofstream series_, events_file_;
   std::string failure_;
+  BodyEventSpec first_event_{};
+  double mirror_factor_ = 1;
+  std::array<bool, 3> mirror_{false, false, false};
 };
 
 }  // namespace leap::drivers

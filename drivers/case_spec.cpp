@@ -389,7 +389,23 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
 
   Section& bd = r.section("body");
   if (bd.present()) {
-    if (!c.two_phase) throw CaseError(case_message(file, bd.line(), "[body]", "bodies are implemented for two-phase cases ([fluids]) only"));
+    if (!c.two_phase) {
+      // One fluid with a body: the two-phase solver with phi = 1 and the phase field frozen.
+      if (c.collision != lbm::CollisionKind::central_moment)
+        r.section("lattice").fail("collision", "a case with a [body] runs with the central-moment operator only");
+      TwoPhaseSpec tp;
+      tp.one_fluid = true;
+      tp.heavy_density = tp.light_density = c.density;
+      tp.heavy_viscosity = tp.light_viscosity = c.kinematic_viscosity;
+      tp.surface_tension = 0;
+      tp.capillary_start = false;
+      ShapeSpec all;
+      all.type = ShapeSpec::Type::box;
+      all.point = {-kHuge, -kHuge, -kHuge};
+      all.vector = {kHuge, kHuge, kHuge};
+      tp.shapes.push_back(all);
+      c.two_phase = tp;
+    }
     c.body = read_body(bd, c);
   }
 

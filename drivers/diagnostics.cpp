@@ -68,7 +68,15 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u, const lbm::Faces& 
     d.phase_volume = phase * u.dx * u.dx * u.dx;
     d.phi_min = lo;
     d.phi_max = hi;
-    const auto itf = freesurface::diagnose_interface(f.nx, f.ny, f.nz, faces, f.phi, f.ux, f.uy, f.uz);
+    // Inside a body (volume fraction >= 1/2) is neither water nor air for the components: the air a
+    // body carries inside it must not join the cavity behind it.
+    std::vector<double> masked;
+    if (!f.solid.empty()) {
+      masked = f.phi;
+      for (std::size_t k = 0; k < masked.size(); ++k)
+        if (f.solid[k] >= 0.5) masked[k] = 1.0;
+    }
+    const auto itf = freesurface::diagnose_interface(f.nx, f.ny, f.nz, faces, f.solid.empty() ? f.phi : masked, f.ux, f.uy, f.uz);
     for (int a = 0; a < 3; ++a) {
       d.water_centroid[a] = itf.water.centroid[a] * u.dx;
       d.water_velocity[a] = u.velocity_to_si(itf.water.mean_velocity[a]);

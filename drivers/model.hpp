@@ -2,7 +2,9 @@
 // The physics a case runs, behind one interface for the time loop: the single-phase LBM, or water
 // and air (phase field + velocity-based hydrodynamics). Chosen once from the case file.
 #include <filesystem>
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "case_spec.hpp"
@@ -27,6 +29,14 @@ class Model {
   virtual void write_series(long /*step*/, double /*time*/) {}
   // The "body" object of summary.json, or "" when there is none.
   virtual std::string body_summary() const { return ""; }
+  // With a body: its centre of mass (m) and its first event (time, level, axis), if it happened.
+  struct BodyReference {
+    std::array<double, 3> position{0, 0, 0};
+    bool event = false;
+    double event_time = 0, event_level = 0;
+    int event_axis = 1;
+  };
+  virtual std::optional<BodyReference> body_reference() const { return std::nullopt; }
   // A blow-up the model detected itself (a body leaving the domain), or "".
   virtual std::string failure() const { return ""; }
 };

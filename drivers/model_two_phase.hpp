@@ -40,6 +40,7 @@ class TwoPhaseModel final : public Model {
     if (c.body) BodyCoupling<Solver>::initial_velocity(c, u, f.ux, f.uy, f.uz);
     solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
     if (c.body) body_ = std::make_unique<BodyCoupling<Solver>>(c, v, solver_);
+    one_fluid_ = tp.one_fluid;
   }
 
   void step() override {
@@ -54,6 +55,19 @@ class TwoPhaseModel final : public Model {
     if (body_) body_->write_series(step, time);
   }
   std::string body_summary() const override { return body_ ? body_->summary() : ""; }
+  std::optional<BodyReference> body_reference() const override {
+    if (!body_) return std::nullopt;
+    BodyReference r;
+    const auto x = body_->body().dynamics().state().x;
+    r.position = {x[0], x[1], x[2]};
+    if (const auto* e = body_->first_event()) {
+      r.event = true;
+      r.event_time = e->time;
+      r.event_level = body_->first_event_spec().level;
+      r.event_axis = body_->first_event_spec().axis;
+    }
+    return r;
+  }
   std::string failure() const override { return body_ ? body_->failure() : ""; }
 
   void fields(lbm::FlowField& out) override {
@@ -76,10 +90,17 @@ class TwoPhaseModel final : public Model {
           out.uz[k] = u[2 * cells + n];
           out.p[k] = p[n];
         }
+    if (body_) {
+      out.solid.assign(out.rho.size(), 0.0);
+      const auto& vol = body_->field().volume;
+      for (int z = 0; z < b.nz; ++z)
+        for (int y = 0; y < b.ny; ++y)
+          for (int x = 0; x < b.nx; ++x) out.solid[out.index(x, y, z)] = vol[b.index(x, y, z)];
+    }
   }
 
   std::size_t cells() const override { return solver_.block().interior_cells(); }
-  std::string description() const override { return "two-phase"; }
+  std::string description() const override { return one_fluid_ ? "one-fluid (two-phase kernel, phi = 1)" : "two-phase"; }
   std::string start_note() const override {
     const auto& r = solver_.capillary_start();
     if (r.iterations == 0) return "";
@@ -139,6 +160,7 @@ class TwoPhaseModel final : public Model {
                                             : lbm::LesModel::none;
     p.les_constant = tp.les_constant;
     p.capillary_start = tp.capillary_start;
+    p.transport_phase = !tp.one_fluid;
     p.omega_bulk = c.bulk_rate;
     for (int a = 0; a < 3; ++a) {
       p.gravity[a] = v.units.acceleration_to_lattice(c.acceleration[a]);
@@ -152,6 +174,7 @@ class TwoPhaseModel final : public Model {
 
   Solver solver_;
   std::unique_ptr<BodyCoupling<Solver>> body_;
+  bool one_fluid_ = false;
 };
 
 }  // namespace leap::drivers

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include "case_spec.hpp"
 #include "diagnostics.hpp"
@@ -62,6 +63,31 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   };
 
   auto model = make_model(c, conv);
+  // Pinch-off (issue 4): with a body in a two-phase case, the first series time after the body's
+  // first event (the reference: e.g. its centre crossing the surface) at which the air, outside
+  // the body, falls into two or more components of at least 27 cells (a 3-cell cube: smaller ones
+  // are entrained bubbles, not a cavity). Reported in summary.json as pinch_off_time (s, from the
+  // reference event) and depth_at_pinch_off (m, the event's level minus the centre's coordinate).
+  std::optional<JsonObject> pinch;
+  double pinch_time = 0, pinch_depth = 0;
+  auto track_pinch_off = [&](double t, const Diagnostics& d) {
+    if (pinch || !c.two_phase || c.two_phase->one_fluid) return;
+    const auto ref = model->body_reference();
+    if (!ref || !ref->event) return;
+    long big = 0;
+    for (const auto& a : d.air_components)
+      if (a.cells >= 27) ++big;
+    if (big < 2) return;
+    pinch = JsonObject();
+    pinch_time = t - ref->event_time;
+    pinch_depth = ref->event_level - ref->position[std::size_t(ref->event_axis)];
+    pinch->add("pinch_off_time", t - ref->event_time)
+        .add("depth_at_pinch_off", ref->event_level - ref->position[std::size_t(ref->event_axis)])
+        .add("simulation_time_s", t)
+        .add("air_components", big);
+    log.print(fmt::format("pinch-off   at t = {:.6g} s ({:.6g} s after the first event), depth {:.6g} m, {} air components\n", t,
+                          t - ref->event_time, ref->event_level - ref->position[std::size_t(ref->event_axis)], big));
+  };
   if (const std::string note = model->start_note(); !note.empty()) log.print(note);
   model->open_outputs(out);
   const lbm::Faces faces = lattice_faces(c, u);
@@ -100,6 +126,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       last = measure(field);
       series.write(n, n * u.dt, last);
       model->write_series(n, n * u.dt);
+      track_pinch_off(n * u.dt, last);
       const bool phi_bad = c.two_phase && (last.phi_min < -0.05 || last.phi_max > 1.05);  // issue 3 guard
       const std::string model_failure = model->failure();
       if (!last.finite || last.max_lattice_velocity > c.max_lattice_velocity || phi_bad || !model_failure.empty()) {
@@ -182,6 +209,10 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       .add("fields", std::string("fields.xdmf"))
       .add("series", std::string("series.csv"));
   if (const std::string b = model->body_summary(); !b.empty()) s.add_raw("body", b);
+  if (model->body_reference() && c.two_phase && !c.two_phase->one_fluid) {
+    if (pinch) s.add("pinch_off_time", pinch_time).add("depth_at_pinch_off", pinch_depth).add_raw("pinch_off", pinch->str(2));
+    else s.add_raw("pinch_off_time", "null").add_raw("depth_at_pinch_off", "null");
+  }
   std::ofstream(out / "summary.json") << s.str() << "\n";
   return status == "completed" ? 0 : 3;
 }

@@ -44,7 +44,7 @@ Conversion derive_conversion(const CaseSpec& c) {
                        "guard [guard] max_lattice_velocity = {}; reduce dt (or dx/peak_speed)",
                        c.peak_speed, v.peak_lattice_velocity, c.max_lattice_velocity));
   if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse("unstable parameters: tau must exceed 1/2");
-  if (c.two_phase) {
+  if (c.two_phase && !c.two_phase->one_fluid) {
     const double M = c.two_phase->mobility, W = c.two_phase->width;
     // DESIGN 2: the phase field stays bounded while M >= |u|max W / 4.
     if (M < v.peak_lattice_velocity * W / 4)
@@ -112,8 +112,10 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
                    std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);
   s += fmt::format("{} rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",
-                   c.two_phase ? "water      " : "fluid      ", c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
-  if (c.two_phase) {
+                   c.two_phase && !c.two_phase->one_fluid ? "water      " : "fluid      ", c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
+  if (c.two_phase && c.two_phase->one_fluid) {
+    s += "one fluid   with a [body]: the two-phase kernel with phi = 1, no phase-field transport\n";
+  } else if (c.two_phase) {
     const TwoPhaseSpec& tp = *c.two_phase;
     s += fmt::format("air         rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> rho_lat = {:.6g} (ratio {:.1f}), nu_lat = {:.6g}, tau = {:.6f}\n",
                      tp.light_density, tp.light_viscosity, v.rho_light_lattice, 1 / v.rho_light_lattice, v.nu_light_lattice, v.tau_light);

@@ -40,6 +40,7 @@ struct TwoPhaseParams {
   lbm::LesModel les = lbm::LesModel::none;
   double les_constant = 0.07;  // Vreman c, or Smagorinsky C_s
   bool capillary_start = true;  // add the pressure that balances the initial surface-tension force
+  bool transport_phase = true;  // false: phi stays as initialised (one fluid, phi = 1, with a body)
 
   double density(double phi) const { return mixture_density(phi, rho_heavy, rho_light); }
 };
@@ -151,7 +152,7 @@ class TwoPhase {
   }
 
   void step() {
-    phase_.step(u_);
+    if (params_.transport_phase) phase_.step(u_);
     switch (params_.les) {
       case lbm::LesModel::none: hydrodynamics<lbm::LesModel::none>(); break;
       case lbm::LesModel::vreman: hydrodynamics<lbm::LesModel::vreman>(); break;

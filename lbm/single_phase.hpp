@@ -33,6 +33,7 @@ struct SinglePhaseConfig {
 struct FlowField {
   int nx = 0, ny = 0, nz = 0;
   std::vector<double> rho, ux, uy, uz, p, phi;
+  std::vector<double> solid;  // immersed-body volume fraction per cell (empty without a body)
   void resize(int x, int y, int z);
   std::size_t index(int x, int y, int z) const {
     return (std::size_t(z) * std::size_t(ny) + std::size_t(y)) * std::size_t(nx) + std::size_t(x);

@@ -1,15 +1,24 @@
 #pragma once
-// Immersed solids on the grid (DESIGN 4), as the hydrodynamics sees them: per cell the solid
-// fraction B in [0, 1] and the solid's velocity u_s (lattice units), filled by body/ each step,
-// and the force density the direct forcing exerted on the fluid, written back by the kernel.
+// Immersed solids on the grid (DESIGN 4), as the hydrodynamics sees them: per cell the forcing
+// weight B (1 in cells whose centre lies inside a body, 0 elsewhere) and the target velocity u_s
+// (lattice units), filled by body/ each step, and the force density the direct forcing exerted on
+// the fluid, written back by the kernel.
 // Direct forcing (the K -> 0 limit of the paper's penalization (10)): with u* = j + a the
 // velocity the collision would leave in the populations without the body (j the first moment,
 // a the acceleration of all other forces), the body adds the acceleration
 //   a_b = B (u_s - u*),
-// so that a covered cell (B = 1) leaves the collision with exactly u_s. DESIGN 4's probe found that
-// this choice, unlike the one that sets the half-step velocity to u_s (a_b = 2 B (u_s - u*)), does
-// not drive a period-2 oscillation of a free body. The force density on the fluid is rho a_b; the
-// body feels minus its sum (plus the internal-fluid terms, body/).
+// so that a forced cell leaves the collision with exactly u_s. DESIGN 4's probe found that this
+// choice, unlike the one that sets the half-step velocity to u_s (a_b = 2 B (u_s - u*)), does not
+// drive a period-2 oscillation of a free body. The force density on the fluid is rho a_b; the body
+// feels minus its sum (plus the internal-fluid terms, body/ and drivers/body_coupling.hpp).
+// Where the surface passes: the solid cells within 2 cells of it are ghost cells (Tseng & Ferziger
+// 2003, J. Comput. Phys. 192, 593): their target is the velocity that puts the body's velocity on
+// the surface itself, by linear extrapolation from a probe in the fluid (SolidSurfaceCell), so the
+// no-slip surface sits where the signed distance is 0 and not where the forcing stops. Measured
+// before this (forcing weighted by the solid fraction 1/2 - psi over one cell, target u_s
+// everywhere): the drag of a sphere at Re = 20 came out 17.8 % high at 8 cells per diameter, as
+// for a sphere half a cell larger: in a steady flow any weight B > 0 applied every step drives the
+// cell to u_s.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -26,17 +35,21 @@ struct SolidSurfaceCell {
   std::array<double, 8> weight;
   double distance;   // L, cells
   double cos_theta;  // contact angle through the water
+  double depth;      // -psi > 0, cells below the surface
+  std::array<double, 3> wall_velocity;  // the body's velocity at the surface point below the probe, lattice
 };
 
 struct SolidField {
-  std::vector<double> fraction;   // B per padded cell
+  std::vector<double> fraction;   // forcing weight B per padded cell (0 or 1)
+  std::vector<double> volume;     // solid volume fraction 1/2 - psi in [0, 1] (internal fluid, buoyancy)
   std::vector<double> velocity;   // u_s, component a at [a * cells + n]
   std::vector<double> force;      // rho a_b on the fluid, written by the kernel, [a * cells + n]
-  std::vector<std::size_t> cells;  // the padded indices with B > 0, increasing (fixed-order sums)
+  std::vector<std::size_t> cells;  // the padded indices with volume > 0, increasing (fixed-order sums)
   std::vector<SolidSurfaceCell> surface;
 
   void resize(std::size_t padded) {
     fraction.assign(padded, 0.0);
+    volume.assign(padded, 0.0);
     velocity.assign(3 * padded, 0.0);
     force.assign(3 * padded, 0.0);
     cells.clear();
@@ -46,7 +59,7 @@ struct SolidField {
   void clear() {
     const std::size_t N = fraction.size();
     for (std::size_t n : cells) {
-      fraction[n] = 0;
+      fraction[n] = volume[n] = 0;
       for (int a = 0; a < 3; ++a) velocity[a * N + n] = force[a * N + n] = 0;
     }
     cells.clear();

@@ -6,7 +6,7 @@ C_D = 24 / Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933, as given by Clift, G
 the trend over D = 8, 12, 16 cells shown. One quarter of the flow (symmetry planes through the axis),
 inflow and outflow at the free-stream speed 5 D upstream and 15 D downstream, free-slip sides 4 D from
 the axis (blockage pi D^2 / 4 / (8 D)^2 = 1.2 %). The drag is the hydrodynamic force LEAP writes to
-body.csv (momentum exchange of the direct forcing), times 4 for the whole sphere, averaged over the last
+body.csv (momentum exchange of the direct forcing; LEAP mirrors the quarter's load to the whole sphere), averaged over the last
 fifth of the run; the run must have settled: the mean force of the last tenth within 0.5 % of that of the
 tenth before (this check's criterion). Quick (ctest): Re = 20 at D = 8 cells, within 10 %.
 """
@@ -50,7 +50,7 @@ def main():
         out, summary = common.run_leap(args.leap, CASE, "sphere_drag/Re%g_D%d" % (re, n), over)
         b = common.read_csv_table(os.path.join(out, "body.csv"))
         t, fx = np.asarray(b["time_s"]), np.asarray(b["fx_N"])
-        cd = 4.0 * fx / (0.5 * RHO * U * U * np.pi * D * D / 4.0)
+        cd = fx / (0.5 * RHO * U * U * np.pi * D * D / 4.0)  # body.csv: the whole sphere's force (mirrored)
         T = t[-1]
         last5, last10, prev10 = t >= 0.8 * T, t >= 0.9 * T, (t >= 0.8 * T) & (t < 0.9 * T)
         value = float(cd[last5].mean())
