@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "lbm/single_phase.hpp"
+#include "body/shapes.hpp"
 #include "model.hpp"
 
 #ifndef LEAP_ARCH_FLAGS
@@ -70,35 +71,80 @@ std::string cpu_model() {
   return "unknown";
 }
 
-// A water drop (R = size/4) in air in a periodic box, water/air properties, tau_water = 0.56:
-// the full coupled step (phase field, all forces including gravity, Vreman LES, velocity-based
-// central-moment hydrodynamics).
-std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision,
-                                     const std::string& les) {
+// Water and air (the paper's fluids) with gravity, the water region given by shapes.
+CaseSpec water_air(const std::vector<ShapeSpec>& shapes, const std::string& les) {
   CaseSpec c;
-  c.name = "bench_two_phase";
-  c.cells = {size, size, size};
-  c.dx = 1e-6;
   TwoPhaseSpec tp;
   tp.heavy_density = 1000, tp.heavy_viscosity = 1e-6, tp.light_density = 1.2, tp.light_viscosity = 1.87e-5 / 1.2;
   tp.surface_tension = 0.0728;
-  ShapeSpec drop;
-  drop.type = ShapeSpec::Type::sphere;
-  drop.point = {size * c.dx / 2, size * c.dx / 2, size * c.dx / 2};
-  drop.radius = size * c.dx / 4;
-  tp.shapes = {drop};
+  tp.shapes = shapes;
   tp.les_model = les;
   tp.les_constant = 0.07;
   c.two_phase = tp;
   c.acceleration = {0, -9.81, 0};
   c.density = tp.heavy_density;
   c.kinematic_viscosity = tp.heavy_viscosity;
+  return c;
+}
+
+// A water drop (R = size/4) in air in a periodic box, water/air properties, tau_water = 0.56:
+// the full coupled step (phase field, all forces including gravity, Vreman LES, velocity-based
+// central-moment hydrodynamics).
+std::unique_ptr<Model> two_phase_box(int size, const std::string& lattice, const std::string& precision,
+                                     const std::string& les) {
+  const double dx = 1e-6;
+  ShapeSpec drop;
+  drop.type = ShapeSpec::Type::sphere;
+  drop.point = {size * dx / 2, size * dx / 2, size * dx / 2};
+  drop.radius = size * dx / 4;
+  CaseSpec c = water_air({drop}, les);
+  c.name = "bench_two_phase";
+  c.cells = {size, size, size};
+  c.dx = dx;
   c.dt_rule = TimeStepRule::tau;
   c.dt_value = 0.56;
   c.peak_speed = 1e-3;
   c.end_time = 1;
   c.lattice = lattice == "D3Q19" ? lbm::LatticeKind::d3q19 : lbm::LatticeKind::d3q27;
   c.precision = precision == "float" ? lbm::Precision::float32 : lbm::Precision::float64;
+  return make_model(c, derive_conversion(c));
+}
+
+// The sphere-entry case (validation/sphere_entry: quarter of the paper's box at dx = 1 mm, a
+// 25.4-cell sphere entering water at 2.17 m/s, Vreman LES), with or without its body: the cost of
+// the body coupling is the difference.
+std::unique_ptr<Model> sphere_entry_case(const std::string& lattice, const std::string& precision, bool with_body) {
+  ShapeSpec water;
+  water.type = ShapeSpec::Type::half_space;
+  water.point = {0, 0, 0};
+  water.vector = {0, 1, 0};
+  CaseSpec c = water_air({water}, "vreman");
+  c.two_phase->mobility = 0.1;
+  c.name = "bench_sphere_entry";
+  c.dx = 1e-3;
+  c.cells = {60, 300, 60};
+  c.origin = {0, -0.2, 0};
+  c.dt_rule = TimeStepRule::lattice_velocity;
+  c.dt_value = 0.05;
+  c.peak_speed = 3.0;
+  c.end_time = 0.085;
+  c.bulk_rate = 0.5;
+  c.lattice = lattice == "D3Q19" ? lbm::LatticeKind::d3q19 : lbm::LatticeKind::d3q27;
+  c.precision = precision == "float" ? lbm::Precision::float32 : lbm::Precision::float64;
+  for (int k = 0; k < 6; ++k) c.faces[k].type = lbm::FaceType::no_slip;
+  c.faces[0].type = c.faces[4].type = lbm::FaceType::free_slip;  // x_min, z_min: symmetry planes
+  if (with_body) {
+    BodySpec b;
+    b.shape_name = "sphere";
+    b.shape = std::make_shared<body::Sphere>(0.0127);
+    b.density = 1140;
+    b.position = {0, -0.02, 0};  // just under the surface: the coupling with water around the body
+    b.velocity = {0, -2.17, 0};
+    b.contact_angle = 120;
+    b.translation = {"fixed", "free", "fixed"};
+    b.rotation = {"fixed", "fixed", "fixed"};
+    c.body = b;
+  }
   return make_model(c, derive_conversion(c));
 }
 
@@ -179,6 +225,34 @@ int run_bench(const BenchOptions& o) {
                  two_phase_bytes(lat, prec));
           }
         }
+  // Issue 4: the body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
+  // the load, CVODE) per step, as a fraction of the same case's fluid step without the body.
+  const bool body = std::find(o.models.begin(), o.models.end(), "body") != o.models.end();
+  for (const auto& lat : body ? std::vector<std::string>{"D3Q27"} : std::vector<std::string>{})
+    for (const auto& prec : o.precisions) {
+      auto fluid = sphere_entry_case(lat, prec, false);
+      auto coupled_model = sphere_entry_case(lat, prec, true);
+      for (int t : o.threads) {
+        omp_set_num_threads(t);
+        const auto [s0, e0] = time_steps([&] { fluid->step(); }, o.min_time);
+        const auto [s1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time);
+        const double t0 = e0 / double(s0), t1 = e1 / double(s1), cells = 60.0 * 300 * 60;
+        if (o.json) {
+          rows.push_back(fmt::format(
+              "{{\"model\": \"two-phase+body\", \"case\": \"sphere_entry\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", "
+              "\"threads\": {}, \"cells\": {}, \"step_s_without_body\": {:.6f}, \"step_s_with_body\": {:.6f}, "
+              "\"mlups_without_body\": {:.3f}, \"mlups_with_body\": {:.3f}, \"body_cost_fraction\": {:.4f}, \"compiled\": \"{}\"}}",
+              lat, prec, t, long(cells), t0, t1, cells / t0 / 1e6, cells / t1 / 1e6, t1 / t0 - 1, LEAP_ARCH_FLAGS));
+        } else {
+          std::cout << fmt::format("sphere_entry (60 x 300 x 60, D3Q15+{}, {}, {} thread(s)): fluid step {:.1f} ms "
+                                   "({:.1f} MLUPS), with the body {:.1f} ms ({:.1f} MLUPS): body coupling {:.1f} ms per step, "
+                                   "{:.1f}% of the fluid step\n",
+                                   lat, prec, t, 1e3 * t0, cells / t0 / 1e6, 1e3 * t1, cells / t1 / 1e6, 1e3 * (t1 - t0),
+                                   100 * (t1 / t0 - 1))
+                    << std::flush;
+        }
+      }
+    }
   if (o.json) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "  " << rows[i] << (i + 1 < rows.size() ? ",\n" : "\n");

@@ -1,23 +1,34 @@
 #pragma once
 // One immersed body coupled to the two-phase solver (DESIGN 4 and 5):
 //   stage 1 (before the fluid step): map the body at t^n onto the grid (forcing weight, target
-//     velocity with the ghost-cell extrapolation, the wetting cells of the phase field) and take
-//     the fluid momentum inside the body, M^n = sum V rho j, V the solid volume fraction
-//     (lbm/solid.hpp) and j the first moment of the populations (what the collision starts from);
+//     velocity with the ghost-cell extrapolation, the wetting cells of the phase field);
 //   stage 3: the hydrodynamic step forces the fluid towards u_s and stores rho a_b per cell;
-//   stage 4: the hydrodynamic load on the body, with the internal-fluid terms of Kempe & Froehlich
+//   stage 4: the fluid momentum inside the body, M = sum B rho j over the forced cells (B = 1), j the
+//     first moment of the populations (what the next collision starts from), and the hydrodynamic
+//     load on the body, with the internal-fluid terms of Kempe & Froehlich
 //     (2012, J. Comput. Phys. 231, 3663, eq. 18-19),
-//       F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum V rho) g,  M^{n+1} over the same map,
+//       F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum V rho) g,
+//     V the solid volume fraction (lbm/solid.hpp: 1/2 - psi, so that the buoyancy is that of the
+//     body's own volume, not of its staircase),
 //     the sum of the forcing's reaction, the rate of change of the momentum of the fluid inside
 //     the body, and minus the weight of that fluid (gravity acts on it in the fluid step, the
 //     body's own weight is added by the rigid-body equations); the torque about x_G likewise with
-//     r x. Both sums are over the same map, in increasing cell order (thread-independent). Then
-//     CVODE advances the body over the step with the load held constant.
+//     r x. M^{n+1} is over this step's map and M^n over the last step's (the map before the body
+//     moved), so that the difference also holds the momentum of the cells the moving body swept
+//     (the surface term of the Reynolds transport theorem for the moving volume): the sum over
+//     steps telescopes, and body plus outside fluid conserve momentum. (With both over the same
+//     map, a free sphere in a periodic box gained 3 % momentum in 200 steps: measured.) The sums run
+//     in increasing cell order (thread-independent). Then CVODE advances the body over the step
+//     with the load held constant.
 // With j (not the half-force velocity u = j + a / 2) in M, the momentum of the fluid outside the
 // body plus the body's is conserved exactly where the fluid density is uniform: streaming conserves
 // momentum, so sum over all cells of rho (j^{n+1} - j^n) = sum rho a_b, of which the inside takes
 // M^{n+1} - M^n. Measured with u in M instead: a sphere of density 1.14 launched through still water
 // lost 49 % of its speed in the first step (half the internal fluid's momentum went missing).
+// M takes the forcing's own weights (B, not V): a cell the moving body newly covers receives the
+// forcing rho (u_s - u) once, and M^{n+1} - M^n must count all of it. Measured with V in M: a
+// sphere entering water at 2.17 m/s was braked about four times too hard (each newly covered cell
+// left half its forcing impulse uncounted, a drag of order rho U^2 A).
 // A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
 // Outputs: body.csv (position, quaternion, Tait-Bryan angles, velocity, angular velocity,
 // hydrodynamic force and torque at each series output) and events.csv (each root-function event
@@ -112,11 +123,14 @@ class BodyCoupling {
   const body::ImmersedBody& body() const { return *body_; }
   const lbm::SolidField& field() const { return field_; }
 
-  // Stage 1: the body at t^n on the grid, and the fluid momentum inside it.
+  // Stage 1: the body at t^n on the grid (and, before the first step, the fluid momentum inside it).
   void before_step() {
     map();
     ghost_targets();
-    inside_before_ = inside_momentum();
+    if (!have_previous_) {
+      previous_ = inside_momentum();
+      have_previous_ = true;
+    }
   }
 
   // Stage 4: the load from the step just taken, then the body over [t^n, t^n + dt].
@@ -130,8 +144,9 @@ class BodyCoupling {
       T -= lattice_arm(n).cross(f);
     }
     const body::Vec3 g(g_lat_[0], g_lat_[1], g_lat_[2]);
-    F += after.momentum - inside_before_.momentum - after.mass * g;
-    T += after.angular - inside_before_.angular - after.weight_moment_arm.cross(g);
+    F += after.momentum - previous_.momentum - after.mass * g;
+    T += after.angular - previous_.angular - after.weight_moment_arm.cross(g);
+    previous_ = after;
     const double fs = units_.rho0 * std::pow(units_.dx, 4) / (units_.dt * units_.dt);
     force_ = F * fs * mirror_factor_;
     torque_ = T * fs * units_.dx * mirror_factor_;
@@ -244,11 +259,11 @@ class BodyCoupling {
     solver_.prepare_read();
     Inside r;
     for (std::size_t n : field_.cells) {
-      const double m = field_.volume[n] * solver_.density_at(n);
+      const double rho = solver_.density_at(n), forced = field_.fraction[n] * rho, m = field_.volume[n] * rho;
       const std::array<double, 3> j = solver_.population_momentum(n);
       const body::Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n);
-      r.momentum += m * un;
-      r.angular += m * arm.cross(un);
+      r.momentum += forced * un;
+      r.angular += forced * arm.cross(un);
       r.weight_moment_arm += m * arm;
       r.mass += m;
     }
@@ -271,7 +286,8 @@ class BodyCoupling {
   double g_lat_[3] = {0, 0, 0};
   std::unique_ptr<body::ImmersedBody> body_;
   lbm::SolidField field_;
-  Inside inside_before_;
+  Inside previous_;  // M at the end of the last step, over that step's map
+  bool have_previous_ = false;
   body::Vec3 force_ = body::Vec3::Zero(), torque_ = body::Vec3::Zero();  // SI, last step
   std::vector<body::EventHit> events_;
   std::ofstream series_, events_file_;

@@ -20,16 +20,17 @@ int axis_index(Section& s, const std::string& key, const std::string& v) {
 }
 
 FaceSpec read_face(Section& b, const std::string& key) {
-  static const std::vector<std::string> types{"periodic", "no_slip", "free_slip", "moving_wall", "velocity"};
+  static const std::vector<std::string> types{"periodic", "no_slip", "free_slip", "moving_wall", "velocity", "outflow"};
   auto to_type = [](const std::string& t) {
     if (t == "periodic") return lbm::FaceType::periodic;
     if (t == "no_slip") return lbm::FaceType::no_slip;
     if (t == "free_slip") return lbm::FaceType::free_slip;
+    if (t == "outflow") return lbm::FaceType::outflow;
     return lbm::FaceType::moving_wall;  // moving_wall, velocity: bounce-back with the face velocity
   };
   FaceSpec f;
   const toml::node* n = b.node(key);
-  if (!n) b.fail(key, "missing boundary condition (one of periodic, no_slip, free_slip, moving_wall)");
+  if (!n) b.fail(key, "missing boundary condition (one of periodic, no_slip, free_slip, moving_wall, velocity, outflow)");
   if (n->is_string()) {
     f.type = to_type(b.choice(key, types, ""));
     if (f.type == lbm::FaceType::moving_wall)
@@ -38,7 +39,7 @@ FaceSpec read_face(Section& b, const std::string& key) {
   }
   Section t = b.table(key);
   const std::string type = t.choice("type", types, "");
-  if (type.empty()) t.fail("type", "missing required key (periodic, no_slip, free_slip, moving_wall or velocity)");
+  if (type.empty()) t.fail("type", "missing required key (periodic, no_slip, free_slip, moving_wall, velocity or outflow)");
   f.type = to_type(type);
   f.inflow_outflow = type == "velocity";
   if (f.type == lbm::FaceType::moving_wall) {

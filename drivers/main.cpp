@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"bgk", "trt", "central_moment"}));
   b->add_option("--threads", bench.threads, "thread counts")->delimiter(',');
-  b->add_option("--models", bench.models, "single-phase,two-phase")
+  b->add_option("--models", bench.models, "single-phase,two-phase,body (body: the sphere-entry case with and without its body)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"single-phase", "two-phase"}));
+      ->check(CLI::IsMember({"single-phase", "two-phase", "body"}));
   b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration");
   b->add_flag("--json", bench.json, "machine-readable output, one row per configuration");
 

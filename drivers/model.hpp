@@ -34,6 +34,7 @@ class Model {
     std::array<double, 3> position{0, 0, 0};
     bool event = false;
     double event_time = 0, event_level = 0;
+    double volume_cells = 0;  // the body's volume on the grid (sum of the volume fraction)
     int event_axis = 1;
   };
   virtual std::optional<BodyReference> body_reference() const { return std::nullopt; }

@@ -60,6 +60,7 @@ class TwoPhaseModel final : public Model {
     BodyReference r;
     const auto x = body_->body().dynamics().state().x;
     r.position = {x[0], x[1], x[2]};
+    for (std::size_t n : body_->field().cells) r.volume_cells += body_->field().volume[n];
     if (const auto* e = body_->first_event()) {
       r.event = true;
       r.event_time = e->time;

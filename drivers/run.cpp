@@ -65,9 +65,11 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   auto model = make_model(c, conv);
   // Pinch-off (issue 4): with a body in a two-phase case, the first series time after the body's
   // first event (the reference: e.g. its centre crossing the surface) at which the air, outside
-  // the body, falls into two or more components of at least 27 cells (a 3-cell cube: smaller ones
-  // are entrained bubbles, not a cavity). Reported in summary.json as pinch_off_time (s, from the
-  // reference event) and depth_at_pinch_off (m, the event's level minus the centre's coordinate).
+  // the body, falls into two or more components each at least a quarter of the body's volume on
+  // the grid (smaller ones are entrained bubbles, not a cavity: with a fixed 27-cell threshold a
+  // bubble from the splash passed for a pinch-off at 30 ms, D = 19 cells, measured). Reported in
+  // summary.json as pinch_off_time (s, from the reference event) and depth_at_pinch_off (m, the
+  // event's level minus the centre's coordinate).
   std::optional<JsonObject> pinch;
   double pinch_time = 0, pinch_depth = 0;
   auto track_pinch_off = [&](double t, const Diagnostics& d) {
@@ -76,7 +78,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     if (!ref || !ref->event) return;
     long big = 0;
     for (const auto& a : d.air_components)
-      if (a.cells >= 27) ++big;
+      if (double(a.cells) >= 0.25 * ref->volume_cells) ++big;
     if (big < 2) return;
     pinch = JsonObject();
     pinch_time = t - ref->event_time;

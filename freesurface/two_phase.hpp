@@ -159,7 +159,9 @@ class TwoPhase {
       case lbm::LesModel::smagorinsky: hydrodynamics<lbm::LesModel::smagorinsky>(); break;
     }
     u_.swap(u_next_);
-    if (params_.les != lbm::LesModel::none) fill_velocity_ghosts();
+    // The ghost velocities feed the LES gradients and the probes of a body's ghost cells (a body on
+    // a symmetry plane reads them; without this its probes there read 0).
+    if (params_.les != lbm::LesModel::none || solid_) fill_velocity_ghosts();
     ++steps_;
   }
 
@@ -273,7 +275,7 @@ class TwoPhase {
 
   // Ghost velocities for the LES gradient: u_g = m u_src + o per component. Periodic: the image;
   // wall (half-way, at distance 1/2): the linear extrapolation through the wall velocity,
-  // 2 u_wall - u_src; free-slip: the mirror (normal component negated). Across an edge or a
+  // 2 u_wall - u_src; free-slip: the mirror (normal component negated); outflow: a copy. Across an edge or a
   // corner the rules of the crossed faces compose.
   struct VelocityGhost {
     std::size_t ghost, source;
@@ -293,6 +295,7 @@ class TwoPhase {
           continue;
         }
         q[a] = q[a] < 0 ? 0 : n[a] - 1;
+        if (f.type == lbm::FaceType::outflow) continue;  // zero gradient: a copy
         for (int c = 0; c < 3; ++c) {  // compose u -> m' u + o' after the faces already crossed
           const bool mirror = f.type == lbm::FaceType::free_slip;
           const double mc = mirror ? (c == a ? -1.0 : 1.0) : -1.0, oc = mirror ? 0.0 : 2 * f.velocity[std::size_t(c)];

@@ -13,6 +13,7 @@ std::string face_type_name(FaceType t) {
     case FaceType::no_slip: return "no_slip";
     case FaceType::free_slip: return "free_slip";
     case FaceType::moving_wall: return "moving_wall";
+    case FaceType::outflow: return "outflow";
   }
   return "?";
 }

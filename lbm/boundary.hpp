@@ -12,7 +12,11 @@
 // moving wall adds 2 w_i rho0 c_i.u_w / c_s^2); otherwise periodic faces wrap and free-slip
 // faces reflect the normal component (specular reflection, a symmetry plane: v = 0,
 // du/dn = dw/dn = 0, the paper's top boundary). At edges where a wall meets another face the wall
-// wins. A link that crosses a moving wall takes its velocity even where it also crosses a fixed
+// wins. An outflow face (zero normal gradient) gives each population that enters through it the
+// value the same population has one cell further in: f_i(x_b) = f_i(x_b - n), the copy an
+// outflow needs where the flow leaves with whatever profile it has (a prescribed velocity there
+// reflects the wake and, at tau = 0.51, blew up within 1,400 steps: measured, sphere_drag Re 100).
+// A link that crosses a moving wall takes its velocity even where it also crosses a fixed
 // wall: then the moving-wall terms of every cell of the face sum to zero (a tangential wall
 // velocity injects no mass), so a closed box conserves mass exactly, lid edges included.
 // Later, MPI replaces the periodic links between blocks with messages; nothing else changes.
@@ -25,7 +29,7 @@
 
 namespace leap::lbm {
 
-enum class FaceType { periodic, no_slip, free_slip, moving_wall };
+enum class FaceType { periodic, no_slip, free_slip, moving_wall, outflow };
 
 struct Face {
   FaceType type = FaceType::periodic;
@@ -68,7 +72,7 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
           if (b.inside(from)) continue;
           bool wall = false, moving = false;
           std::array<double, 3> uw{0, 0, 0};
-          std::array<bool, 3> crossed{}, periodic{}, mirror{};
+          std::array<bool, 3> crossed{}, periodic{}, mirror{}, outflow{};
           for (int a = 0; a < 3; ++a) {
             if (from[a] >= 0 && from[a] < n[a]) continue;
             crossed[a] = true;
@@ -78,6 +82,8 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
               wall = true;
             } else if (f.type == FaceType::periodic) {
               periodic[a] = true;
+            } else if (f.type == FaceType::outflow) {
+              outflow[a] = true;
             } else {
               mirror[a] = true;
             }
@@ -103,6 +109,9 @@ BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
               landed[a] = p[a] - c[a];
             } else if (periodic[a]) {
               src[a] = (from[a] + n[a]) % n[a];
+              landed[a] = src[a] + c[a];
+            } else if (outflow[a]) {  // the boundary cell itself: the copy of what entered its neighbour
+              src[a] = from[a] < 0 ? 0 : n[a] - 1;
               landed[a] = src[a] + c[a];
             } else {
               src[a] = from[a];

@@ -1,7 +1,8 @@
 // Boundary conditions on the AA-pattern ghost layer: bounce-back conserves mass in a closed box,
 // Couette flow between a fixed and a moving wall is linear (exact for half-way bounce-back,
 // Ladd 1994), a free-slip plane is a mirror (half channel == lower half of the full channel),
-// uniform flow along free-slip walls stays uniform, and periodic faces are translation invariant.
+// uniform flow along free-slip walls stays uniform, a stream passes from an inflow to an outflow,
+// and periodic faces are translation invariant.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -123,6 +124,38 @@ TEST_P(BoundaryLattice, UniformFlowAlongFreeSlipWallsStaysUniform) {
     EXPECT_NEAR(f.uz[k], -0.02, 1e-14);
     EXPECT_NEAR(f.rho[k], 1.0, 1e-14);
   }
+}
+
+// An inflow (a bounce-back face with a normal velocity, Ladd 1994) and a zero-gradient outflow:
+// a uniform stream passes through unchanged, and a disturbance leaves through the outflow.
+TEST_P(BoundaryLattice, UniformStreamPassesFromInflowToOutflow) {
+  const int nx = 24, ny = 4, nz = 3;
+  SinglePhaseConfig c = config(nx, ny, nz, GetParam(), CollisionKind::central_moment);
+  c.faces[0].type = FaceType::moving_wall;
+  c.faces[0].velocity = {0.04, 0, 0};
+  c.faces[1].type = FaceType::outflow;
+  auto s = make_single_phase(c);
+  FlowField f;
+  f.resize(nx, ny, nz);
+  std::fill(f.ux.begin(), f.ux.end(), 0.04);
+  s->initialize_equilibrium(f);
+  for (int n = 0; n < 200; ++n) s->step();
+  s->macroscopic(f);
+  for (std::size_t k = 0; k < f.ux.size(); ++k) {
+    EXPECT_NEAR(f.ux[k], 0.04, 1e-12);
+    EXPECT_NEAR(f.uy[k], 0.0, 1e-12);
+    EXPECT_NEAR(f.rho[k], 1.0, 1e-12);
+  }
+  // A slower slab in the middle is carried out: after 5 flow-throughs the stream is uniform again.
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 8; x < 12; ++x) f.ux[f.index(x, y, z)] = 0.02;
+  s->initialize_equilibrium(f);
+  for (int n = 0; n < 3000; ++n) s->step();
+  s->macroscopic(f);
+  double worst = 0;
+  for (std::size_t k = 0; k < f.ux.size(); ++k) worst = std::max(worst, std::abs(f.ux[k] - 0.04));
+  EXPECT_LT(worst, 1e-4) << "the disturbance did not leave (max |u - U| = " << worst << ")";
 }
 
 TEST_P(BoundaryLattice, PeriodicFacesAreTranslationInvariant) {

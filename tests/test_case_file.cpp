@@ -206,8 +206,13 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   EXPECT_NE(fixed.find("fixed"), std::string::npos) << fixed;
   const std::string unknown = error_of("body_key", tp + sphere + "colour = \"red\"\n");
   EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
-  const std::string one = error_of("body_one", std::string(kValid) + sphere);
-  EXPECT_NE(one.find("two-phase"), std::string::npos) << one;
+  // One fluid with a body: the two-phase kernel with phi = 1 (central moments only).
+  const CaseSpec one = read_case(write_case("body_one", std::string(kValid) + sphere));
+  ASSERT_TRUE(one.two_phase);
+  EXPECT_TRUE(one.two_phase->one_fluid);
+  EXPECT_DOUBLE_EQ(one.two_phase->light_density, one.two_phase->heavy_density);
+  const std::string bgk = error_of("body_bgk", std::string(kValid) + "[lattice]\ncollision = \"bgk\"\n" + sphere);
+  EXPECT_NE(bgk.find("central-moment"), std::string::npos) << bgk;
   // A mesh that is not watertight is refused with the file, the key, the line and the counts.
   const std::string mesh_body = "[body]\nshape = \"mesh\"\nfile = \"" + std::string(LEAP_TEST_DATA) +
                                 "/meshes/atlantis_dolphin_rest.obj\"\nscale = 1e-6\ndensity = 1000.0\nposition = [0.004, 0.004, 0.0005]\n";

@@ -86,6 +86,10 @@ TEST(RigidBody, ConstantForceFollowsTheParabola) {
   for (int k = 0; k < 200; ++k) b.advance(0.01, loads);
   const double t = 2.0;
   const Eigen::Vector3d x = s.x + v0 * t + 0.5 * (F / m + g) * t * t;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3e / %.3e", (b.state().x - x).norm() / x.norm(),
+                (b.velocity() - (v0 + (F / m + g) * t)).norm() / v0.norm());
+  RecordProperty("position_and_velocity_error", buf);
   EXPECT_LT((b.state().x - x).norm(), 1e-9 * x.norm());
   EXPECT_LT((b.velocity() - (v0 + (F / m + g) * t)).norm(), 1e-9 * v0.norm());
 }
