@@ -1,6 +1,7 @@
 // Bad input stops before any compute with a message naming the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -219,7 +220,8 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   const std::string open = error_of("body_mesh", tp + mesh_body);
   EXPECT_NE(open.find("file"), std::string::npos) << open;
   EXPECT_NE(open.find("29 boundary edges"), std::string::npos) << open;
-  EXPECT_TRUE(std::regex_search(open, std::regex(":[0-9]+:"))) << open;
+  const std::size_t at = open.find("case.toml:");  // file:line: (no std::regex: GCC 12 -Wmaybe-uninitialized under ASan)
+  EXPECT_TRUE(at != std::string::npos && std::isdigit(static_cast<unsigned char>(open[at + 10]))) << open;
   const std::string missing = error_of("body_nomesh", tp + replace(mesh_body, "atlantis_dolphin_rest.obj", "nothing.stl"));
   EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;
   EXPECT_EQ(error_of("body_fish", tp + replace(replace(mesh_body, "atlantis_dolphin_rest.obj", "blub_fish_low_resolution.obj"),
