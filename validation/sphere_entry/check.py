@@ -8,7 +8,9 @@ depth_at_pinch_off). Required (issue 4): within 5 % of 63.5 ms (experiment of Ar
 quoted in the paper; ABAQUS 64.9 ms, the paper's own 65 ms) at the finest resolution, with the trend over
 the resolutions shown (D = 12.7, 19.05, 25.4 cells). Reported: the depth-versus-time curve, cavity slices
 (phi = 1/2 on the symmetry plane z = 0) near 0, 20, 40 and 60 ms, the cavity depth 40 ms after the entry,
-and the same run with a hydrophilic sphere (contact angle 30 degrees; expected: no deep cavity). Quick (ctest): D = 12.7 cells, 120 and 30
+and the same run with a hydrophilic sphere (contact angle 30 degrees; expected: no deep cavity, required: the cavity
+40 ms after the entry less than one diameter deep), with the contact line's polar angle on the sphere at 10, 20 and
+40 ms for both. Quick (ctest): D = 12.7 cells, 120 and 30
 degrees, each run must reach 25 ms after the entry without a blow-up.
 """
 import os
@@ -22,6 +24,14 @@ import common  # noqa: E402
 CASE = os.path.join(common.VALIDATION_DIR, "sphere_entry")
 T_REF, TOL = 0.0635, 0.05
 SOURCE = "Aristoff et al. 2010 (Phys. Fluids 22, 032102), 63.5 ms as quoted in the paper sec. 2.7"
+# The hydrophilic run (issue 4: "expected: no deep cavity"). Below its threshold speed a wetting sphere
+# entrains no air: the contact line follows the sphere to its top and the splash closes at the surface
+# (Duez, Ybert, Clanet & Bocquet 2007, Nature Phys. 3, 180; at 2.17 m/s a 30-degree sphere is below it).
+# Required: 40 ms after the entry the air above the sphere reaches less than one diameter below the
+# surface (the 120-degree cavity is then 4 to 5 cm deep). Added as a requirement after the runs had shown
+# a deep cavity (until then it was only reported); they do not meet it (docs/bodies.md).
+NO_CAVITY_DEPTH = 0.0254
+NO_CAVITY_SOURCE = "Duez et al. 2007 (Nature Phys. 3, 180): no air cavity below the threshold speed"
 FULL = [0.002, 0.0013333333333333333, 0.001]   # dx (m): D = 12.7, 19.05, 25.4 cells
 QUICK = [0.002]
 
@@ -47,6 +57,31 @@ def cavity_depth(snap, dx, yc, radius=0.0127):
     X, Y = np.meshgrid(x, y)
     air = (phi < 0.5) & (X < 2 * radius) & (Y > yc) & (Y < 0) & (np.hypot(X, Y - yc) > radius + 2 * dx)
     return float(-Y[air].min()) if air.any() else 0.0
+
+
+def contact_line_angle(snap, dx, yc, radius=0.0127):
+    """Polar angle (degrees from the sphere's lowest point) where the fluid one cell outside the sphere
+    turns from water to air, on the symmetry plane z = 0: phi interpolated (bilinear) on the circle
+    r = R + dx every 2 degrees from the bottom up, the first sample below 1/2 above the first one at or
+    above 1/2 (a hydrophobic sphere can hold a film of low phi at its bottom); 180 when the water covers
+    the sphere's top there, 0 when there is no water next to it. A wetting sphere is covered from below as it enters (Duez et al. 2007,
+    Nature Phys. 3, 180: below the threshold speed the contact line follows the sphere to its top)."""
+    phi = snap["phase"][0]
+    ny, nx = phi.shape
+    al = np.radians(np.arange(0.0, 181.0, 2.0))
+    r = radius + dx
+    fi = r * np.sin(al) / dx - 0.5
+    fj = (yc - r * np.cos(al) + 0.20) / dx - 0.5
+    i0 = np.clip(np.floor(fi).astype(int), 0, nx - 2)
+    j0 = np.clip(np.floor(fj).astype(int), 0, ny - 2)
+    a, c = np.clip(fi - i0, 0, 1), np.clip(fj - j0, 0, 1)
+    v = (phi[j0, i0] * (1 - a) * (1 - c) + phi[j0, i0 + 1] * a * (1 - c) + phi[j0 + 1, i0] * (1 - a) * c
+         + phi[j0 + 1, i0 + 1] * a * c)
+    wet = np.nonzero(v >= 0.5)[0]
+    if not len(wet):
+        return 0.0
+    k = np.nonzero(v[wet[0]:] < 0.5)[0]
+    return round(float(np.degrees(al[wet[0] + k[0]])), 1) if len(k) else 180.0
 
 
 def draw_slices(ax, snaps, t0, dx):
@@ -106,11 +141,23 @@ def main():
         if dx == finest:
             snaps = common.read_all_snapshots(out)
             draw_slices(ax_s if theta == 120.0 else ax_h, snaps, t0, dx)
+            for want in (0.01, 0.02, 0.04):
+                sw = min(snaps, key=lambda s: abs(s["time"] - t0 - want))
+                res.report("sphere_entry %g deg: contact-line polar angle %d ms after the entry, D = %.1f cells (deg)"
+                           % (theta, round(1e3 * want), 0.0254 / dx),
+                           contact_line_angle(sw, dx, float(np.interp(sw["time"], b["time_s"], y))),
+                           note="from the bottom, z = 0 plane, one cell outside the sphere; 180: top covered")
             s40 = min(snaps, key=lambda s: abs(s["time"] - t0 - 0.04))
             yc = float(np.interp(s40["time"], b["time_s"], y))
-            res.report("sphere_entry %g deg: cavity depth 40 ms after the entry, D = %.1f cells (m)" % (theta, 0.0254 / dx),
-                       cavity_depth(s40, dx, yc), note="deepest air above the sphere, z = 0 plane; centre at %.2f cm"
-                       % (-1e2 * yc))
+            depth40 = cavity_depth(s40, dx, yc)
+            note40 = "deepest air above the sphere, z = 0 plane; centre at %.2f cm" % (-1e2 * yc)
+            if theta == 120.0:
+                res.report("sphere_entry 120 deg: cavity depth 40 ms after the entry, D = %.1f cells (m)" % (0.0254 / dx),
+                           depth40, note=note40)
+            else:
+                res.require("sphere_entry 30 deg: cavity depth 40 ms after the entry, D = %.1f cells (m)" % (0.0254 / dx),
+                            depth40, "< %g (one diameter: no deep cavity)" % NO_CAVITY_DEPTH, NO_CAVITY_SOURCE,
+                            depth40 < NO_CAVITY_DEPTH, note40)
     ax_d.axvline(1e3 * T_REF, color="0.6", lw=0.8)
     ax_d.set(xlabel="t after entry (ms)", ylabel="centre depth (cm)", title="depth (grey: pinch-off, experiment)")
     ax_s.set(xlabel="x (cm)", ylabel="y (cm)", aspect="equal", title="120 deg: phi = 1/2 on z = 0 (finest run)")
