@@ -3,7 +3,7 @@
 
 C_D = 24 / Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933, as given by Clift, Grace & Weber 1978,
 "Bubbles, Drops and Particles", table 5.2); required within 5 % at the finest resolution (issue 4), with
-the trend over D = 8, 12 and 16 cells (Re 20) and 8 and 12 (Re 100) shown. One quarter of the flow (symmetry
+the trend over D = 8, 12 and 16 cells shown for both. One quarter of the flow (symmetry
 planes through the axis), inflow at the free-stream speed upstream, zero-gradient outflow downstream,
 free-slip sides. The domain depends on Re, since the slower the flow the farther its disturbance reaches:
 Re 20: inflow 15 D upstream, outflow 8 D downstream, sides 8 D from the axis (a domain study at 8 cells,
@@ -32,9 +32,9 @@ SOURCE = "Schiller & Naumann 1933, C_D = 24/Re (1 + 0.15 Re^0.687)"
 # Domains in D: (upstream, downstream, sides from the axis).
 DOMAIN = {20.0: (15.0, 8.0, 8.0), 100.0: (5.0, 15.0, 4.0)}
 # (Re, cells per diameter, run length in D / U). Re 20 settles within 0.04 % by 12 D / U (domain study).
-FULL = [(20.0, 8, 12.0), (20.0, 12, 12.0), (20.0, 16, 12.0), (100.0, 8, 30.0), (100.0, 12, 30.0)]
+FULL = [(20.0, 8, 12.0), (20.0, 12, 12.0), (20.0, 16, 12.0), (100.0, 8, 30.0), (100.0, 12, 30.0), (100.0, 16, 30.0)]
 # Measured (2 threads, 2-core machine): Re 20 +8.31 / +4.78 / +4.45 % in 146 / 778 / 2169 s,
-# Re 100 +18.63 / +3.42 % in 93 / 455 s.
+# Re 100 +18.63 / +3.42 / +0.51 % in 93 / 455 / 1195 s.
 QUICK = [(20.0, 8, 12.0)]
 
 
