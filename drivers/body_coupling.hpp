@@ -31,7 +31,8 @@
 // left half its forcing impulse uncounted, a drag of order rho U^2 A).
 // A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
 // Outputs: body.csv (position, quaternion, Tait-Bryan angles, velocity, angular velocity,
-// hydrodynamic force and torque at each series output) and events.csv (each root-function event
+// and the hydrodynamic force and torque averaged over the steps since the last row, at each series
+// output) and events.csv (each root-function event
 // with its time and state, flushed when it happens).
 #include <algorithm>
 #include <array>
@@ -160,6 +161,9 @@ class BodyCoupling {
         for (int o = 0; o < 3; ++o)
           if (o != a) torque_[o] = 0;
       }
+    force_sum_ += force_;
+    torque_sum_ += torque_;
+    ++load_steps_;
     const body::Loads loads{force_, torque_};
     const auto hits = body_->dynamics().advance(units_.dt, [&](double, const body::RigidBodyState&) { return loads; });
     for (const auto& h : hits) {
@@ -190,10 +194,16 @@ class BodyCoupling {
     const body::Vec3 v = d.velocity(), w = d.angular_velocity();
     // Tait-Bryan angles x-y'-z'' (roll, pitch, yaw) of the body-to-world rotation.
     const body::Vec3 e = s.q.toRotationMatrix().eulerAngles(2, 1, 0) * (180.0 / M_PI);
+    // The load of each row: its mean over the steps since the last row (none before the first step).
+    const body::Vec3 F = load_steps_ ? body::Vec3(force_sum_ / double(load_steps_)) : force_;
+    const body::Vec3 T = load_steps_ ? body::Vec3(torque_sum_ / double(load_steps_)) : torque_;
+    force_sum_.setZero();
+    torque_sum_.setZero();
+    load_steps_ = 0;
     series_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
                            "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
                            step, t, s.x[0], s.x[1], s.x[2], s.q.w(), s.q.x(), s.q.y(), s.q.z(), e[2], e[1], e[0], v[0], v[1],
-                           v[2], w[0], w[1], w[2], force_[0], force_[1], force_[2], torque_[0], torque_[1], torque_[2]);
+                           v[2], w[0], w[1], w[2], F[0], F[1], F[2], T[0], T[1], T[2]);
     series_.flush();
   }
 
@@ -343,6 +353,14 @@ class BodyCoupling {
   Inside previous_;  // M at the end of the last step, over that step's map
   bool have_previous_ = false;
   body::Vec3 force_ = body::Vec3::Zero(), torque_ = body::Vec3::Zero();  // SI, last step
+  // Sums of the load over the steps since the last body.csv row. Why the mean and not the last
+  // step's load: a moving body's load takes one-step kicks as cells join or leave its map, at the
+  // period of one cell's travel, and a row every k steps samples only some phases of it. Measured
+  // (sphere at Re 100, D = 8 cells, moving at lattice velocity 0.04 through fluid at rest, a row
+  // every 10 steps): the rows' mean drag coefficient came out 2.87 (step-to-step spread 3.3),
+  // while the mean over all steps was 1.36 (the same sphere fixed in a stream: 1.30).
+  body::Vec3 force_sum_ = body::Vec3::Zero(), torque_sum_ = body::Vec3::Zero();
+  long load_steps_ = 0;
   std::vector<body::EventHit> events_;
   std::ofstream series_, events_file_;
   std::string failure_;

@@ -180,6 +180,68 @@ TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
   }
 }
 
+// body.csv's force is the mean over the steps since the row before, not the last step's load: a
+// moving body's load takes one-step kicks as cells join or leave its map, and a row every k steps
+// would sample only some phases of them (drivers/body_coupling.hpp: a drag coefficient of 2.87
+// from such rows against 1.36 over all steps, measured). A sphere moving at a prescribed 0.01 m/s
+// through still water in a periodic box; the reference is the per-step load of the body summary.
+TEST(BodyCoupling, SeriesRowsCarryTheMeanLoadSinceTheRowBefore) {
+  std::string text = still_case("{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }",
+                                "velocity = [0.01, 0.0, 0.0]\ntranslation = [\"prescribed\", \"fixed\", \"fixed\"]\n"
+                                "rotation = [\"fixed\", \"fixed\", \"fixed\"]\n");
+  for (const char* axis : {"x", "y", "z"}) {
+    const std::string face = std::string(axis) + "_min = \"no_slip\"\n" + axis + "_max = \"no_slip\"\n";
+    text.replace(text.find(face), face.size(), std::string(axis) + "_min = \"periodic\"\n" + axis + "_max = \"periodic\"\n");
+  }
+  text.replace(text.find("acceleration = [0.0, -9.81, 0.0]"), 32, "acceleration = [0.0, 0.0, 0.0]");
+  text.replace(text.find("peak_speed = 0.001\ndt = 1e-4"), 28, "peak_speed = 0.01\nlattice_velocity = 0.02");
+  const fs::path dir = write_case("series_mean", text);
+  const CaseSpec c = read_case(dir);
+  const Conversion v = derive_conversion(c);
+  auto model = make_model(c, v);
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  model->open_outputs(out);
+  model->write_series(0, 0.0);
+  const int every = 10, rows = 12;
+  std::vector<double> mean, last;
+  double sum = 0;
+  for (int n = 1; n <= every * rows; ++n) {
+    model->step();
+    const double fx = json_vec(model->body_summary(), "hydrodynamic_force_N")[0];
+    sum += fx;
+    if (n % every == 0) {
+      model->write_series(n, n * v.units.dt);
+      mean.push_back(sum / every);
+      last.push_back(fx);
+      sum = 0;
+    }
+  }
+  std::ifstream csv(out / "body.csv");
+  std::string line;
+  std::getline(csv, line);  // header
+  const std::size_t col = [&] {  // index of fx_N
+    std::size_t k = 0, p = 0;
+    while (line.compare(p, 5, "fx_N,") != 0) p = line.find(',', p) + 1, ++k;
+    return k;
+  }();
+  std::vector<double> written;
+  while (std::getline(csv, line)) {
+    std::size_t p = 0;
+    for (std::size_t k = 0; k < col; ++k) p = line.find(',', p) + 1;
+    written.push_back(std::strtod(line.c_str() + p, nullptr));
+  }
+  ASSERT_EQ(written.size(), std::size_t(rows + 1));  // the row at step 0 and one per interval
+  double spread = 0, scale = 0;
+  for (int r = 0; r < rows; ++r) {
+    EXPECT_NEAR(written[std::size_t(r + 1)], mean[std::size_t(r)], 1e-7 * std::abs(mean[std::size_t(r)]) + 1e-15) << "row " << r + 1;
+    spread = std::max(spread, std::abs(last[std::size_t(r)] - mean[std::size_t(r)]));
+    scale = std::max(scale, std::abs(mean[std::size_t(r)]));
+  }
+  // The test tells the mean from the last step's load only if they differ somewhere: the kicks.
+  EXPECT_GT(spread, 0.01 * scale) << "no row's last-step load differs from its mean";
+}
+
 // The [initial] and [body] tables of a one-fluid case: a fixed sphere (R = 5 mm) at position in a
 // stream of 0.01 m/s along x.
 static std::string fixed_sphere_in_stream(const std::string& position) {
