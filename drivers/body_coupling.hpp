@@ -215,9 +215,9 @@ class BodyCoupling {
     j.add("shape", body_->shape().describe())
         .add("mass_kg", d.mass())
         .add("volume_m3", body_->volume())
-        .add_raw("position_m", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", s.x[0], s.x[1], s.x[2]))
-        .add_raw("velocity_m_s", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", v[0], v[1], v[2]))
-        .add_raw("hydrodynamic_force_N", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", force_[0], force_[1], force_[2]))
+        .add("position_m", std::array<double, 3>{s.x[0], s.x[1], s.x[2]})
+        .add("velocity_m_s", std::array<double, 3>{v[0], v[1], v[2]})
+        .add("hydrodynamic_force_N", std::array<double, 3>{force_[0], force_[1], force_[2]})
         .add("covered_cells", long(field_.cells.size()))
         .add("symmetry_factor", mirror_factor_)
         .add("events", long(events_.size()));

@@ -177,6 +177,11 @@ JsonObject& JsonObject::add(const std::string& k, bool v) {
   items_.emplace_back(k, v ? "true" : "false");
   return *this;
 }
+JsonObject& JsonObject::add(const std::string& k, const std::array<double, 3>& v) {
+  auto c = [](double x) { return std::isfinite(x) ? fmt::format("{:.9g}", x) : std::string("null"); };
+  items_.emplace_back(k, fmt::format("[{}, {}, {}]", c(v[0]), c(v[1]), c(v[2])));
+  return *this;
+}
 JsonObject& JsonObject::add_raw(const std::string& k, const std::string& json) {
   items_.emplace_back(k, json);
   return *this;

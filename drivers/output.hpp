@@ -3,6 +3,7 @@
 // fields.xdmf, "Xdmf Reader"), the CSV time series, summary.json and the log.
 #include <filesystem>
 #include <fstream>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,8 @@ class JsonObject {
   JsonObject& add(const std::string& key, long v);
   JsonObject& add(const std::string& key, const std::string& v);
   JsonObject& add(const std::string& key, bool v);
+  // [a, b, c] to 9 digits; a non-finite component (a blown-up run) as null, so that the file stays JSON.
+  JsonObject& add(const std::string& key, const std::array<double, 3>& v);
   JsonObject& add_raw(const std::string& key, const std::string& json);
   std::string str(int indent = 0) const;
 

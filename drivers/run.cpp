@@ -179,8 +179,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
         .add("phi_min", last.phi_min)
         .add("phi_max", last.phi_max)
         .add("air_components", long(last.air_components.size()))
-        .add_raw("water_centroid_m", fmt::format("[{:.9g}, {:.9g}, {:.9g}]", last.water_centroid[0], last.water_centroid[1],
-                                                 last.water_centroid[2]));
+        .add("water_centroid_m", last.water_centroid);
   std::string warnings = "[";
   for (std::size_t i = 0; i < conv.warnings.size(); ++i) warnings += (i ? ", " : "") + json_string(conv.warnings[i]);
   warnings += "]";

@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <limits>
+#include <array>
 
 #include "drivers/case_spec.hpp"
+#include "drivers/output.hpp"
 #include "drivers/toml_reader.hpp"
 #include "drivers/units.hpp"
 
@@ -230,4 +233,20 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   const std::string vf = error_of("vface", replace(tp, "x_min = \"periodic\"\nx_max = \"periodic\"",
                                                    "x_min = { type = \"velocity\", velocity = [0.01, 0.001, 0] }\nx_max = \"free_slip\""));
   EXPECT_NE(vf.find("normal to the face only"), std::string::npos) << vf;
+}
+
+// summary.json of a run that blew up holds non-finite numbers (a water centroid of NaN, a body's
+// velocity): they are written as null, so that the file stays JSON that python's json module and
+// the validation scripts read. (Written as "-nan" before: json.load failed on a blown-up run's
+// summary, measured on a sphere-entry run at interface width 3.)
+TEST(SummaryJson, NonFiniteNumbersAreWrittenAsNull) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  JsonObject j;
+  j.add("scalar", nan).add("vector", std::array<double, 3>{1.5, -nan, inf}).add("fine", std::array<double, 3>{0.25, -2.0, 3e-9});
+  const std::string s = j.str(2);
+  EXPECT_NE(s.find("\"scalar\": null"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"vector\": [1.5, null, null]"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"fine\": [0.25, -2, 3e-09]"), std::string::npos) << s;
+  EXPECT_EQ(s.find("nan"), std::string::npos) << s;
+  EXPECT_EQ(s.find("inf"), std::string::npos) << s;
 }
