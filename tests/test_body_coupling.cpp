@@ -125,19 +125,26 @@ double system_momentum(Model& model, const Conversion& v, double body_mass) {
   return P;
 }
 
-// A free sphere (density 1.14 times the fluid's) launched at 0.01 m/s (lattice 0.02) through a
-// still fluid in a periodic box, no gravity. DESIGN 4: the forcing that leaves u_s in the
-// populations must not drive a period-2 oscillation of a free body; fluid plus body momentum is
-// conserved by the internal-fluid term (drift 2% of the initial momentum in the 2D probe).
-TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
+// The sphere of still_case launched at 0.01 m/s (lattice 0.02) along x through water in a periodic
+// box, no gravity; body_extra: more [body] keys.
+static std::string moving_in_periodic_water(const std::string& body_extra) {
   std::string text = still_case("{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }",
-                                "velocity = [0.01, 0.0, 0.0]\n");
+                                "velocity = [0.01, 0.0, 0.0]\n" + body_extra);
   for (const char* axis : {"x", "y", "z"}) {
     const std::string face = std::string(axis) + "_min = \"no_slip\"\n" + axis + "_max = \"no_slip\"\n";
     text.replace(text.find(face), face.size(), std::string(axis) + "_min = \"periodic\"\n" + axis + "_max = \"periodic\"\n");
   }
   text.replace(text.find("acceleration = [0.0, -9.81, 0.0]"), 32, "acceleration = [0.0, 0.0, 0.0]");
   text.replace(text.find("peak_speed = 0.001\ndt = 1e-4"), 28, "peak_speed = 0.01\nlattice_velocity = 0.02");
+  return text;
+}
+
+// A free sphere (density 1.14 times the fluid's) launched at 0.01 m/s (lattice 0.02) through a
+// still fluid in a periodic box, no gravity. DESIGN 4: the forcing that leaves u_s in the
+// populations must not drive a period-2 oscillation of a free body; fluid plus body momentum is
+// conserved by the internal-fluid term (drift 2% of the initial momentum in the 2D probe).
+TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
+  const std::string text = moving_in_periodic_water("");
   // mu = 0.05 Pa s: tau = 0.8. At mu = 1e-3 (tau = 0.506) the impulsive start leaves a weakly damped
   // period-2 ripple in the fluid force even for a prescribed motion (measured); it decays, and the
   // second run checks that it has gone after 100 steps.
@@ -186,15 +193,8 @@ TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
 // from such rows against 1.36 over all steps, measured). A sphere moving at a prescribed 0.01 m/s
 // through still water in a periodic box; the reference is the per-step load of the body summary.
 TEST(BodyCoupling, SeriesRowsCarryTheMeanLoadSinceTheRowBefore) {
-  std::string text = still_case("{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }",
-                                "velocity = [0.01, 0.0, 0.0]\ntranslation = [\"prescribed\", \"fixed\", \"fixed\"]\n"
-                                "rotation = [\"fixed\", \"fixed\", \"fixed\"]\n");
-  for (const char* axis : {"x", "y", "z"}) {
-    const std::string face = std::string(axis) + "_min = \"no_slip\"\n" + axis + "_max = \"no_slip\"\n";
-    text.replace(text.find(face), face.size(), std::string(axis) + "_min = \"periodic\"\n" + axis + "_max = \"periodic\"\n");
-  }
-  text.replace(text.find("acceleration = [0.0, -9.81, 0.0]"), 32, "acceleration = [0.0, 0.0, 0.0]");
-  text.replace(text.find("peak_speed = 0.001\ndt = 1e-4"), 28, "peak_speed = 0.01\nlattice_velocity = 0.02");
+  const std::string text =
+      moving_in_periodic_water("translation = [\"prescribed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n");
   const fs::path dir = write_case("series_mean", text);
   const CaseSpec c = read_case(dir);
   const Conversion v = derive_conversion(c);
