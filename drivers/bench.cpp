@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include "lbm/single_phase.hpp"
 #include "body/shapes.hpp"
@@ -234,21 +235,45 @@ int run_bench(const BenchOptions& o) {
       auto coupled_model = sphere_entry_case(lat, prec, true);
       for (int t : o.threads) {
         omp_set_num_threads(t);
-        const auto [s0, e0] = time_steps([&] { fluid->step(); }, o.min_time);
-        const auto [s1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time);
-        const double t0 = e0 / double(s0), t1 = e1 / double(s1), cells = 60.0 * 300 * 60;
+        // Alternating rounds, each model timed in turn, so that a drift of the machine's speed (a
+        // shared VM's neighbours, its clock) falls on both: a single back-to-back pair gave a body
+        // cost of -0.3% and 33% in two runs of the same command here. The per-step times are the
+        // medians over the rounds; the body cost is the median of the rounds' ratios (each pair
+        // timed back to back), with their range beside it.
+        constexpr int rounds = 5;
+        std::vector<double> t0s, t1s, costs;
+        long s0 = 0, s1 = 0;
+        for (int r = 0; r < rounds; ++r) {
+          const auto [n0, e0] = time_steps([&] { fluid->step(); }, o.min_time / rounds);
+          const auto [n1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time / rounds);
+          t0s.push_back(e0 / double(n0));
+          t1s.push_back(e1 / double(n1));
+          costs.push_back(t1s.back() / t0s.back() - 1);
+          s0 += n0;
+          s1 += n1;
+        }
+        const auto median = [](std::vector<double> v) {
+          std::sort(v.begin(), v.end());
+          return v[v.size() / 2];
+        };
+        const double t0 = median(t0s), t1 = median(t1s), cost = median(costs), cells = 60.0 * 300 * 60;
+        const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
         if (o.json) {
           rows.push_back(fmt::format(
               "{{\"model\": \"two-phase+body\", \"case\": \"sphere_entry\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", "
               "\"threads\": {}, \"cells\": {}, \"step_s_without_body\": {:.6f}, \"step_s_with_body\": {:.6f}, "
-              "\"mlups_without_body\": {:.3f}, \"mlups_with_body\": {:.3f}, \"body_cost_fraction\": {:.4f}, \"compiled\": \"{}\"}}",
-              lat, prec, t, long(cells), t0, t1, cells / t0 / 1e6, cells / t1 / 1e6, t1 / t0 - 1, LEAP_ARCH_FLAGS));
+              "\"mlups_without_body\": {:.3f}, \"mlups_with_body\": {:.3f}, \"body_cost_fraction\": {:.4f}, "
+              "\"body_cost_fraction_min\": {:.4f}, \"body_cost_fraction_max\": {:.4f}, \"rounds\": {}, "
+              "\"steps_without_body\": {}, \"steps_with_body\": {}, \"compiled\": \"{}\"}}",
+              lat, prec, t, long(cells), t0, t1, cells / t0 / 1e6, cells / t1 / 1e6, cost, *lo, *hi, rounds, s0, s1,
+              LEAP_ARCH_FLAGS));
         } else {
-          std::cout << fmt::format("sphere_entry (60 x 300 x 60, D3Q15+{}, {}, {} thread(s)): fluid step {:.1f} ms "
-                                   "({:.1f} MLUPS), with the body {:.1f} ms ({:.1f} MLUPS): body coupling {:.1f} ms per step, "
-                                   "{:.1f}% of the fluid step\n",
-                                   lat, prec, t, 1e3 * t0, cells / t0 / 1e6, 1e3 * t1, cells / t1 / 1e6, 1e3 * (t1 - t0),
-                                   100 * (t1 / t0 - 1))
+          std::cout << fmt::format("sphere_entry (60 x 300 x 60, D3Q15+{}, {}, {} thread(s), median of {} alternating "
+                                   "rounds, {} + {} steps): fluid step {:.1f} ms ({:.1f} MLUPS), with the body {:.1f} ms "
+                                   "({:.1f} MLUPS); body coupling {:.1f}% of the fluid step, {:.1f} ms per step (median of the "
+                                   "rounds' ratios; the rounds range from {:.1f} to {:.1f}%)\n",
+                                   lat, prec, t, rounds, s0, s1, 1e3 * t0, cells / t0 / 1e6, 1e3 * t1, cells / t1 / 1e6,
+                                   100 * cost, 1e3 * cost * t0, 100 * *lo, 100 * *hi)
                     << std::flush;
         }
       }

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   b->add_option("--models", bench.models, "single-phase,two-phase,body (body: the sphere-entry case with and without its body)")
       ->delimiter(',')
       ->check(CLI::IsMember({"single-phase", "two-phase", "body"}));
-  b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration");
+  b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration (--models body: per model, split over 5 alternating rounds)");
   b->add_flag("--json", bench.json, "machine-readable output, one row per configuration");
 
   std::string mesh_file;
