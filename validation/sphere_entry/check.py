@@ -46,20 +46,20 @@ def entry_time(out):
     return times[0]
 
 
-def cavity_depth(snap, dx, yc, radius=0.0127):
+def cavity_depth(snap, dx, yc, radius=0.0127, y0=-0.20):
     """Depth (m, below y = 0) of the deepest air (phi < 1/2) above the sphere's centre yc on the
     symmetry plane z = 0 within 2 radii of the axis, leaving out the cells within R + 2 dx of the
-    centre (the body's own cells). 0 when there is no air below the surface."""
+    centre (the body's own cells). 0 when there is no air below the surface. y0: the domain's lower y (m)."""
     phi = snap["phase"][0]
     ny, nx = phi.shape
     x = (np.arange(nx) + 0.5) * dx
-    y = -0.20 + (np.arange(ny) + 0.5) * dx
+    y = y0 + (np.arange(ny) + 0.5) * dx
     X, Y = np.meshgrid(x, y)
     air = (phi < 0.5) & (X < 2 * radius) & (Y > yc) & (Y < 0) & (np.hypot(X, Y - yc) > radius + 2 * dx)
     return float(-Y[air].min()) if air.any() else 0.0
 
 
-def contact_line_angle(snap, dx, yc, radius=0.0127):
+def contact_line_angle(snap, dx, yc, radius=0.0127, y0=-0.20):
     """Polar angle (degrees from the sphere's lowest point) where the fluid one cell outside the sphere
     turns from water to air, on the symmetry plane z = 0: phi interpolated (bilinear) on the circle
     r = R + dx every 2 degrees from the bottom up, the first sample below 1/2 above the first one at or
@@ -71,7 +71,7 @@ def contact_line_angle(snap, dx, yc, radius=0.0127):
     al = np.radians(np.arange(0.0, 181.0, 2.0))
     r = radius + dx
     fi = r * np.sin(al) / dx - 0.5
-    fj = (yc - r * np.cos(al) + 0.20) / dx - 0.5
+    fj = (yc - r * np.cos(al) - y0) / dx - 0.5
     i0 = np.clip(np.floor(fi).astype(int), 0, nx - 2)
     j0 = np.clip(np.floor(fj).astype(int), 0, ny - 2)
     a, c = np.clip(fi - i0, 0, 1), np.clip(fj - j0, 0, 1)
