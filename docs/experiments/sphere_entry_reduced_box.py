@@ -16,7 +16,6 @@ validation: docs/bodies.md (Known limits) gives what it measured.
 import argparse
 import os
 import re
-import subprocess
 import sys
 
 import numpy as np
@@ -56,11 +55,10 @@ def main():
     os.makedirs(case, exist_ok=True)
     with open(os.path.join(case, "case.toml"), "w") as f:
         f.write(src)
-    run = os.path.join(a.out, "run")
     print("%d x %d x %d cells, dx = %.4g mm, y from %.4f m" % (nx, ny, nx, 1e3 * dx, y0), flush=True)
-    subprocess.run([a.leap, "run", case, "-o", run, "--set", "body.contact_angle=%g" % a.angle,
-                    "--set", "time.end_time=%g" % a.end, "--set", 'output.fields=["phase"]',
-                    "--set", "output.fields_every=0.0025"], check=True, stdout=subprocess.DEVNULL)
+    run, _ = common.run_leap(a.leap, case, os.path.abspath(os.path.join(a.out, "run")),
+                             {"body.contact_angle": a.angle, "time.end_time": a.end, "output.fields": ["phase"],
+                              "output.fields_every": 0.0025})
     b = common.read_csv_table(os.path.join(run, "body.csv"))
     t0 = check.entry_time(run)
     print("entry at %.2f ms, speed %.3f m/s" % (1e3 * t0, -np.interp(t0, b["time_s"], b["vy_m_s"])))
