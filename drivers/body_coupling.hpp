@@ -29,6 +29,17 @@
 // forcing rho (u_s - u) once, and M^{n+1} - M^n must count all of it. Measured with V in M: a
 // sphere entering water at 2.17 m/s was braked about four times too hard (each newly covered cell
 // left half its forcing impulse uncounted, a drag of order rho U^2 A).
+// A free-slip body ([body] wall = "free_slip"; docs/bodies.md, "A free-slip body"): the ghost cells
+// take the body's velocity only for the normal component (extrapolated as above) and their probe's
+// tangential velocity, so the fluid slides along the surface (the no-slip ghost cells would make a
+// boundary layer of one to two cells where the physical one is thinner than a cell). Its load is
+// then the surface pressure alone, F_h = -sum p n dA over the outermost layer of surface cells
+// (0 < depth <= 1 cell, each with the same area dA, set so that sum (r . n) dA = 3 V), p the pressure at the cell's probe less the hydrostatic head from the probe
+// to the surface: no friction, as the free-slip surface takes none, and no internal-fluid terms
+// (the buoyancy is in the pressure). Why not the forcing's reaction: with the slip targets the
+// fluid in the surface band moves with the outside flow, and the band's exchange with the rigid
+// interior came into the load; a sphere entering water at 2.17 m/s then slowed to 0.62 m/s within
+// 6 ms, 0.46 m/s with the internal fluid taken as rigid (measured, D = 12.7 cells).
 // A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
 // Outputs: body.csv (position, quaternion, Tait-Bryan angles, velocity, angular velocity,
 // and the hydrodynamic force and torque averaged over the steps since the last row, at each series
@@ -97,6 +108,7 @@ class BodyCoupling {
     const std::size_t N = grid_.block.padded_cells();
     field_.resize(N);
     field_.sets_pressure = c.two_phase && c.two_phase->one_fluid;  // lbm/solid.hpp: one-fluid cases only
+    free_slip_ = b.wall == "free_slip";
     map();
     solver_.set_solid(&field_);
   }
@@ -149,8 +161,12 @@ class BodyCoupling {
       T -= lattice_arm(n).cross(f);
     }
     const body::Vec3 g(g_lat_[0], g_lat_[1], g_lat_[2]);
-    F += after.momentum - previous_.momentum - after.mass * g;
-    T += after.angular - previous_.angular - after.weight_moment_arm.cross(g);
+    if (free_slip_) {
+      pressure_load(F, T);
+    } else {
+      F += after.momentum - previous_.momentum - after.mass * g;
+      T += after.angular - previous_.angular - after.weight_moment_arm.cross(g);
+    }
     previous_ = after;
     const double fs = units_.rho0 * std::pow(units_.dx, 4) / (units_.dt * units_.dt);
     force_ = F * fs * mirror_factor_;
@@ -263,11 +279,21 @@ class BodyCoupling {
     Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
     Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
     for (const lbm::SolidSurfaceCell& s : field_.surface) {
+      double up[3], upn = 0, uwn = 0;
       for (int a = 0; a < 3; ++a) {
-        double up = 0;
-        for (int i = 0; i < 8; ++i) up += s.weight[std::size_t(i)] * u[a * N + s.source[std::size_t(i)]];
+        up[a] = 0;
+        for (int i = 0; i < 8; ++i) up[a] += s.weight[std::size_t(i)] * u[a * N + s.source[std::size_t(i)]];
         const double uw = s.wall_velocity[std::size_t(a)];
-        field_.velocity[a * N + s.cell] = uw - (up - uw) * 0.5 * s.depth;
+        upn += up[a] * s.normal[std::size_t(a)];
+        uwn += uw * s.normal[std::size_t(a)];
+        field_.velocity[a * N + s.cell] = uw - (up[a] - uw) * 0.5 * s.depth;
+      }
+      if (free_slip_) {  // the normal part as above, the tangential part the probe's
+        const double un = uwn - (upn - uwn) * 0.5 * s.depth;
+        for (int a = 0; a < 3; ++a) {
+          const double na = s.normal[std::size_t(a)];
+          field_.velocity[a * N + s.cell] = up[a] - upn * na + un * na;
+        }
       }
       if (!pin) continue;
       double gn = 0;
@@ -296,6 +322,44 @@ class BodyCoupling {
       const body::Vec3 r = lattice_arm(n);
       field_.pressure[n] = (c[0] + c[1] * r[0] + c[2] * r[1] + c[3] * r[2]) / solver_.density_at(n);
       field_.pressure_weight[n] = 1;
+    }
+  }
+
+  // The load on a free-slip body (see the header): -sum p n dA over the outermost surface cells, p
+  // = p* rho c_s^2 at the probe less the hydrostatic head over the L - d cells to the surface; the
+  // torque about x_G with the arm to the surface point below the cell. Lattice units.
+  void pressure_load(body::Vec3& F, body::Vec3& T) {
+    solver_.prepare_read();
+    F.setZero();
+    T.setZero();
+    // The area per cell: a, the same for all outer cells, from the divergence theorem,
+    // a sum (r . n) = 3 V over the surface (r from x_G; a symmetry plane through x_G adds nothing),
+    // V the body's volume on the grid (sum of the volume fractions). One cell face per cell would
+    // take a shell of one cell inside the surface for its area: 4 pi (R^2 - R + 1/3) against
+    // 4 pi R^2, 15% short for a sphere of 12.7 cells.
+    double rn = 0, vol = 0;
+    for (std::size_t n : field_.cells) vol += field_.volume[n];
+    for (const lbm::SolidSurfaceCell& sc : field_.surface) {
+      if (sc.depth > 1.0) continue;
+      const body::Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
+      rn += (lattice_arm(sc.cell) + sc.depth * nrm).dot(nrm);
+    }
+    const double area = rn > 0 ? 3.0 * vol / rn : 1.0;
+    for (const lbm::SolidSurfaceCell& sc : field_.surface) {
+      if (sc.depth > 1.0) continue;
+      double gn = 0;
+      for (int a = 0; a < 3; ++a) gn += g_lat_[a] * sc.normal[std::size_t(a)];
+      double P = 0, rho_p = 0;
+      for (int i = 0; i < 8; ++i) {
+        const std::size_t k = interior(sc.source[std::size_t(i)]);
+        const double rk = solver_.density_at(k);
+        P += sc.weight[std::size_t(i)] * solver_.pstar_at(k) * rk;
+        rho_p += sc.weight[std::size_t(i)] * rk;
+      }
+      const double p = area * (P / 3.0 - (sc.distance - sc.depth) * gn * rho_p);
+      const body::Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
+      F -= p * nrm;
+      T -= (lattice_arm(sc.cell) + sc.depth * nrm).cross(p * nrm);
     }
   }
 
@@ -365,6 +429,7 @@ class BodyCoupling {
   std::ofstream series_, events_file_;
   std::string failure_;
   BodyEventSpec first_event_{};
+  bool free_slip_ = false;  // [body] wall = "free_slip"
   double mirror_factor_ = 1;
   std::array<bool, 3> mirror_{false, false, false};
 };

@@ -173,6 +173,7 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
   b.velocity = s.vec3("velocity", "m/s").value_or(b.velocity);
   b.angular_velocity = s.vec3("angular_velocity", "rad/s").value_or(b.angular_velocity);
   b.contact_angle = s.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
+  b.wall = s.choice("wall", {"no_slip", "free_slip"}, "no_slip");
   const std::vector<std::string> dofs{"free", "fixed", "prescribed"};
   for (const char* key : {"translation", "rotation"}) {
     if (!s.has(key)) continue;

@@ -78,6 +78,10 @@ struct BodySpec {
   std::array<double, 3> velocity{0, 0, 0};      // m/s
   std::array<double, 3> angular_velocity{0, 0, 0};  // rad/s, world frame
   double contact_angle = 90;                    // degrees, through the water
+  // The surface condition: "no_slip" (the ghost cells put the body's velocity on the surface; load
+  // from the forcing and the internal fluid) or "free_slip" (only the normal velocity; the load is
+  // the surface pressure), for flows whose boundary layer is thinner than a cell.
+  std::string wall = "no_slip";
   std::array<std::string, 3> translation{"free", "free", "free"}, rotation{"free", "free", "free"};
   std::vector<BodyEventSpec> events;
 };

@@ -7,6 +7,18 @@
 
 namespace leap::drivers {
 
+// The laminar boundary-layer thickness on a body, about 5 L / sqrt(Re) with L the body's largest
+// extent and Re = peak_speed L / nu of the (heavy) fluid, in cells: whether a no-slip surface is
+// resolved ([body] wall).
+static double body_boundary_layer_cells(const CaseSpec& c) {
+  const auto bb = c.body->shape->bounds();
+  const double L = (bb.hi - bb.lo).maxCoeff();
+  const double nu = c.two_phase ? c.two_phase->heavy_viscosity : c.kinematic_viscosity;
+  const double re = c.peak_speed * L / nu;
+  return re > 0 ? 5.0 * L / std::sqrt(re) / c.dx : 1e30;
+}
+
+
 Conversion derive_conversion(const CaseSpec& c) {
   Conversion v;
   Units& u = v.units;
@@ -92,6 +104,14 @@ Conversion derive_conversion(const CaseSpec& c) {
     if ((bb.hi - bb.lo).minCoeff() < 4 * c.dx)
       v.warnings.push_back(fmt::format("the body is {:.2f} cells thick: direct forcing needs several cells across a body",
                                        (bb.hi - bb.lo).minCoeff() / c.dx));
+    const double delta = body_boundary_layer_cells(c);
+    if (c.body->wall == "no_slip" && delta < 1)
+      v.warnings.push_back(fmt::format("the body's boundary layer (about 5 L / sqrt(Re) = {:.2f} cells at the peak speed) is thinner "
+                                       "than a cell: the no-slip ghost cells make it one to two cells thick ([body] wall = \"free_slip\" "
+                                       "leaves the tangential velocity free)", delta));
+    if (c.body->wall == "free_slip" && delta > 2)
+      v.warnings.push_back(fmt::format("the body's boundary layer (about 5 L / sqrt(Re) = {:.2f} cells at the peak speed) is resolved: "
+                                       "[body] wall = \"free_slip\" leaves out its friction", delta));
   }
   for (int k = 0; k < 6; ++k) {
     const auto& w = c.faces[k].velocity;
@@ -139,6 +159,8 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
                      b.position[0], b.position[1], b.position[2], b.velocity[0], b.velocity[1], b.velocity[2], b.contact_angle);
     s += fmt::format("            translation [{}, {}, {}], rotation [{}, {}, {}], {} event(s)\n", b.translation[0],
                      b.translation[1], b.translation[2], b.rotation[0], b.rotation[1], b.rotation[2], b.events.size());
+    s += fmt::format("            wall {}: boundary layer about 5 L / sqrt(Re) = {:.3g} cells (L = {:.4g} m, the peak speed, the heavy fluid's nu)\n",
+                     b.wall, body_boundary_layer_cells(c), size);
     if (!b.mesh_note.empty()) s += "            note: " + b.mesh_note + "\n";
   }
   s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",

@@ -106,6 +106,33 @@ TEST(BodyCoupling, FixedSphereFeelsArchimedesBuoyancy) {
   }
 }
 
+// A free-slip body ([body] wall = "free_slip") takes its load from the surface pressure alone: in
+// still water and still air that is Archimedes' rho V g too, from the hydrostatic pressure summed
+// over the outermost surface cells (their common area from the divergence theorem, body_coupling.hpp).
+// Allowed 2%, as the no-slip load above (measured: +0.58% in water, +0.65% in air; with one cell face
+// per cell instead, a shell one cell deep, 4 pi (R^2 - R + 1/3), would give a 10-cell sphere 19% too
+// little area).
+TEST(BodyCoupling, FreeSlipSphereFeelsArchimedesBuoyancyFromItsSurfacePressure) {
+  const double V = 4.0 / 3.0 * M_PI * std::pow(0.005, 3), g = 9.81;
+  const std::string fixed = "translation = [\"fixed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n"
+                            "wall = \"free_slip\"\n";
+  struct Fluid {
+    const char* name;
+    std::string region;
+    double rho;
+  };
+  for (const Fluid& f : {Fluid{"water", "{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }", 1000.0},
+                         Fluid{"air", "{ type = \"box\", min = [-1.0, -2.0, -1.0], max = [1.0, -1.0, 1.0] }", 1.2}}) {
+    const CaseSpec c = read_case(write_case(std::string("slip_buoy_") + f.name, still_case(f.region, fixed)));
+    const Conversion v = derive_conversion(c);
+    auto model = make_model(c, v);
+    for (int n = 0; n < 40; ++n) model->step();
+    const auto F = json_vec(model->body_summary(), "hydrodynamic_force_N");
+    EXPECT_NEAR(F[1] / (f.rho * V * g), 1.0, 0.02) << f.name << ": F_y / (rho V g) = " << F[1] / (f.rho * V * g);
+    EXPECT_LT(std::abs(F[0]) + std::abs(F[2]), 1e-2 * f.rho * V * g) << f.name;
+  }
+}
+
 // Momentum of the fluid outside the body (cells whose centre is outside; fields are in lattice
 // units) plus the body's.
 double system_momentum(Model& model, const Conversion& v, double body_mass) {

@@ -201,6 +201,11 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   EXPECT_EQ(c.body->events.size(), 1u);
   EXPECT_EQ(c.body->events[0].direction, -1);
   EXPECT_NEAR(c.body->shape->mass_properties().volume, 4.0 / 3.0 * M_PI * 8e-9, 1e-20);
+  EXPECT_EQ(c.body->wall, "no_slip");  // the default
+  EXPECT_EQ(read_case(write_case("body_slip", tp + sphere + "wall = \"free_slip\"\n")).body->wall, "free_slip");
+  const std::string wall = error_of("body_wall", tp + sphere + "wall = \"slippery\"\n");
+  EXPECT_NE(wall.find("wall"), std::string::npos) << wall;
+  EXPECT_NE(wall.find("free_slip"), std::string::npos) << wall;  // the allowed values are listed
   // Missing key, bad position, a fixed axis with a velocity, an unknown key, a body in a one-fluid case.
   const std::string miss = error_of("body_miss", tp + "[body]\nshape = \"sphere\"\ndensity = 1.0\nposition = [0.004, 0.004, 0.0005]\n");
   EXPECT_NE(miss.find("radius"), std::string::npos) << miss;

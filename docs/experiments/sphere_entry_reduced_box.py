@@ -2,7 +2,7 @@
 """The sphere entry in a smaller quarter box, for resolution studies that the full box makes too costly.
 
     docs/experiments/sphere_entry_reduced_box.py LEAP OUT_DIR D_CELLS ANGLE [--half-width M] [--bottom M]
-        [--top M] [--end S]
+        [--top M] [--end S] [--set KEY=VALUE ...]
 
 Writes OUT_DIR/case/case.toml (validation/sphere_entry's case with the box cut to x, z in [0, half
 width], y in [bottom, top], dx = 25.4 mm / D_CELLS, the bottom on a whole number of cells from the
@@ -38,6 +38,8 @@ def main():
     ap.add_argument("--bottom", type=float, default=-0.12)
     ap.add_argument("--top", type=float, default=0.05)
     ap.add_argument("--end", type=float, default=0.048)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a further case override (a number, or a string), as leap run --set")
     a = ap.parse_args()
     dx = 0.0254 / a.d_cells
     k = round((a.bottom + 0.20) / dx)
@@ -56,9 +58,15 @@ def main():
     with open(os.path.join(case, "case.toml"), "w") as f:
         f.write(src)
     print("%d x %d x %d cells, dx = %.4g mm, y from %.4f m" % (nx, ny, nx, 1e3 * dx, y0), flush=True)
-    run, _ = common.run_leap(a.leap, case, os.path.abspath(os.path.join(a.out, "run")),
-                             {"body.contact_angle": a.angle, "time.end_time": a.end, "output.fields": ["phase"],
-                              "output.fields_every": 0.0025})
+    overrides = {"body.contact_angle": a.angle, "time.end_time": a.end, "output.fields": ["phase"],
+                 "output.fields_every": 0.0025}
+    for kv in a.set:
+        key, value = kv.split("=", 1)
+        try:
+            overrides[key] = float(value)
+        except ValueError:
+            overrides[key] = value
+    run, _ = common.run_leap(a.leap, case, os.path.abspath(os.path.join(a.out, "run")), overrides)
     b = common.read_csv_table(os.path.join(run, "body.csv"))
     t0 = check.entry_time(run)
     print("entry at %.2f ms, speed %.3f m/s" % (1e3 * t0, -np.interp(t0, b["time_s"], b["vy_m_s"])))
