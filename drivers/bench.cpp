@@ -142,7 +142,6 @@ std::unique_ptr<Model> sphere_entry_case(const std::string& lattice, const std::
     b.position = {0, -0.02, 0};  // just under the surface: the coupling with water around the body
     b.velocity = {0, -2.17, 0};
     b.contact_angle = 120;
-    b.wall = "free_slip";  // as the case file
     b.translation = {"fixed", "free", "fixed"};
     b.rotation = {"fixed", "fixed", "fixed"};
     c.body = b;
