@@ -107,8 +107,8 @@ Conversion derive_conversion(const CaseSpec& c) {
     const double delta = body_boundary_layer_cells(c);
     if (c.body->wall == "no_slip" && delta < 1)
       v.warnings.push_back(fmt::format("the body's boundary layer (about 5 L / sqrt(Re) = {:.2f} cells at the peak speed) is thinner "
-                                       "than a cell: the no-slip ghost cells make it one to two cells thick ([body] wall = \"free_slip\" "
-                                       "leaves the tangential velocity free)", delta));
+                                       "than a cell: the no-slip ghost cells make it one to two cells thick (docs/bodies.md, \"A free-slip body\")",
+                                       delta));
     if (c.body->wall == "free_slip" && delta > 2)
       v.warnings.push_back(fmt::format("the body's boundary layer (about 5 L / sqrt(Re) = {:.2f} cells at the peak speed) is resolved: "
                                        "[body] wall = \"free_slip\" leaves out its friction", delta));
