@@ -296,16 +296,8 @@ class BodyCoupling {
         }
       }
       if (!pin) continue;
-      double gn = 0;
-      for (int a = 0; a < 3; ++a) gn += g_lat_[a] * s.normal[std::size_t(a)];
-      double P = 0, rho_p = 0;
-      for (int i = 0; i < 8; ++i) {
-        const std::size_t k = interior(s.source[std::size_t(i)]);
-        const double rk = solver_.density_at(k);
-        P += s.weight[std::size_t(i)] * solver_.pstar_at(k) * rk;
-        rho_p += s.weight[std::size_t(i)] * rk;
-      }
-      P -= s.distance * gn * inv_cs2 * rho_p;  // the hydrostatic gradient of the fluid at the probe
+      const auto [gn, Pp, rho_p] = probe_pressure(s);
+      const double P = Pp - s.distance * gn * inv_cs2 * rho_p;  // the hydrostatic gradient of the fluid at the probe
       field_.pressure[s.cell] = P / solver_.density_at(s.cell);
       field_.pressure_weight[s.cell] = 1;
       const body::Vec3 r = lattice_arm(s.cell);
@@ -323,6 +315,20 @@ class BodyCoupling {
       field_.pressure[n] = (c[0] + c[1] * r[0] + c[2] * r[1] + c[3] * r[2]) / solver_.density_at(n);
       field_.pressure_weight[n] = 1;
     }
+  }
+
+  // At a surface cell's probe (trilinear, p* of the interior cell next to a probe cell in the ghost
+  // layer): g . n (lattice), P = p* rho (= p / c_s^2) and rho.
+  std::array<double, 3> probe_pressure(const lbm::SolidSurfaceCell& s) const {
+    double gn = 0, P = 0, rho_p = 0;
+    for (int a = 0; a < 3; ++a) gn += g_lat_[a] * s.normal[std::size_t(a)];
+    for (int i = 0; i < 8; ++i) {
+      const std::size_t k = interior(s.source[std::size_t(i)]);
+      const double rk = solver_.density_at(k);
+      P += s.weight[std::size_t(i)] * solver_.pstar_at(k) * rk;
+      rho_p += s.weight[std::size_t(i)] * rk;
+    }
+    return {gn, P, rho_p};
   }
 
   // The load on a free-slip body (see the header): -sum p n dA over the outermost surface cells, p
@@ -347,15 +353,7 @@ class BodyCoupling {
     const double area = rn > 0 ? 3.0 * vol / rn : 1.0;
     for (const lbm::SolidSurfaceCell& sc : field_.surface) {
       if (sc.depth > 1.0) continue;
-      double gn = 0;
-      for (int a = 0; a < 3; ++a) gn += g_lat_[a] * sc.normal[std::size_t(a)];
-      double P = 0, rho_p = 0;
-      for (int i = 0; i < 8; ++i) {
-        const std::size_t k = interior(sc.source[std::size_t(i)]);
-        const double rk = solver_.density_at(k);
-        P += sc.weight[std::size_t(i)] * solver_.pstar_at(k) * rk;
-        rho_p += sc.weight[std::size_t(i)] * rk;
-      }
+      const auto [gn, P, rho_p] = probe_pressure(sc);
       const double p = area * (P / 3.0 - (sc.distance - sc.depth) * gn * rho_p);
       const body::Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
       F -= p * nrm;

@@ -84,52 +84,33 @@ position = [0.01, 0.01, 0.01]
 
 }  // namespace
 
+// Both walls: the no-slip body's load (forcing and internal fluid) and the free-slip body's (the
+// surface pressure alone, over the outermost surface cells with their common area from the
+// divergence theorem, body_coupling.hpp). Measured for free slip: +0.58% in water, +0.65% in air;
+// with one cell face per cell instead, a shell one cell deep, 4 pi (R^2 - R + 1/3), would give a
+// 10-cell sphere 19% too little area.
 TEST(BodyCoupling, FixedSphereFeelsArchimedesBuoyancy) {
   const double V = 4.0 / 3.0 * M_PI * std::pow(0.005, 3), g = 9.81;
-  const std::string fixed = "translation = [\"fixed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n";
   struct Fluid {
     const char* name;
     std::string region;
     double rho;
   };
-  for (const Fluid& f : {Fluid{"water", "{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }", 1000.0},
-                         Fluid{"air", "{ type = \"box\", min = [-1.0, -2.0, -1.0], max = [1.0, -1.0, 1.0] }", 1.2}}) {
-    const CaseSpec c = read_case(write_case(std::string("buoy_") + f.name, still_case(f.region, fixed)));
-    const Conversion v = derive_conversion(c);
-    auto model = make_model(c, v);
-    for (int n = 0; n < 40; ++n) model->step();
-    const auto F = json_vec(model->body_summary(), "hydrodynamic_force_N");
-    // Archimedes: rho_fluid V g upward. The covered volume sum B dx^3 of a 10-cell sphere is within
-    // 1% of 4/3 pi R^3 (the solid fraction is exact for a plane cut, the sphere's curvature is not).
-    EXPECT_NEAR(F[1] / (f.rho * V * g), 1.0, 0.02) << f.name;
-    EXPECT_LT(std::abs(F[0]) + std::abs(F[2]), 1e-3 * f.rho * V * g) << f.name;
-  }
-}
-
-// A free-slip body ([body] wall = "free_slip") takes its load from the surface pressure alone: in
-// still water and still air that is Archimedes' rho V g too, from the hydrostatic pressure summed
-// over the outermost surface cells (their common area from the divergence theorem, body_coupling.hpp).
-// Allowed 2%, as the no-slip load above (measured: +0.58% in water, +0.65% in air; with one cell face
-// per cell instead, a shell one cell deep, 4 pi (R^2 - R + 1/3), would give a 10-cell sphere 19% too
-// little area).
-TEST(BodyCoupling, FreeSlipSphereFeelsArchimedesBuoyancyFromItsSurfacePressure) {
-  const double V = 4.0 / 3.0 * M_PI * std::pow(0.005, 3), g = 9.81;
-  const std::string fixed = "translation = [\"fixed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n"
-                            "wall = \"free_slip\"\n";
-  struct Fluid {
-    const char* name;
-    std::string region;
-    double rho;
-  };
-  for (const Fluid& f : {Fluid{"water", "{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }", 1000.0},
-                         Fluid{"air", "{ type = \"box\", min = [-1.0, -2.0, -1.0], max = [1.0, -1.0, 1.0] }", 1.2}}) {
-    const CaseSpec c = read_case(write_case(std::string("slip_buoy_") + f.name, still_case(f.region, fixed)));
-    const Conversion v = derive_conversion(c);
-    auto model = make_model(c, v);
-    for (int n = 0; n < 40; ++n) model->step();
-    const auto F = json_vec(model->body_summary(), "hydrodynamic_force_N");
-    EXPECT_NEAR(F[1] / (f.rho * V * g), 1.0, 0.02) << f.name << ": F_y / (rho V g) = " << F[1] / (f.rho * V * g);
-    EXPECT_LT(std::abs(F[0]) + std::abs(F[2]), 1e-2 * f.rho * V * g) << f.name;
+  for (const std::string wall : {"no_slip", "free_slip"}) {
+    const std::string fixed = "translation = [\"fixed\", \"fixed\", \"fixed\"]\nrotation = [\"fixed\", \"fixed\", \"fixed\"]\n"
+                              "wall = \"" + wall + "\"\n";
+    for (const Fluid& f : {Fluid{"water", "{ type = \"box\", min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }", 1000.0},
+                           Fluid{"air", "{ type = \"box\", min = [-1.0, -2.0, -1.0], max = [1.0, -1.0, 1.0] }", 1.2}}) {
+      const CaseSpec c = read_case(write_case("buoy_" + wall + "_" + f.name, still_case(f.region, fixed)));
+      const Conversion v = derive_conversion(c);
+      auto model = make_model(c, v);
+      for (int n = 0; n < 40; ++n) model->step();
+      const auto F = json_vec(model->body_summary(), "hydrodynamic_force_N");
+      // Archimedes: rho_fluid V g upward. The covered volume sum B dx^3 of a 10-cell sphere is within
+      // 1% of 4/3 pi R^3 (the solid fraction is exact for a plane cut, the sphere's curvature is not).
+      EXPECT_NEAR(F[1] / (f.rho * V * g), 1.0, 0.02) << wall << ", " << f.name << ": F_y / (rho V g) = " << F[1] / (f.rho * V * g);
+      EXPECT_LT(std::abs(F[0]) + std::abs(F[2]), 1e-3 * f.rho * V * g) << wall << ", " << f.name;
+    }
   }
 }
 
