@@ -152,22 +152,22 @@ class BodyCoupling {
 
   // Stage 4: the load from the step just taken, then the body over [t^n, t^n + dt].
   void after_step() {
-    const std::size_t N = grid_.block.padded_cells();
-    const Inside after = inside_momentum();
     body::Vec3 F = body::Vec3::Zero(), T = body::Vec3::Zero();
-    for (std::size_t n : field_.cells) {
-      const body::Vec3 f(field_.force[n], field_.force[N + n], field_.force[2 * N + n]);
-      F -= f;
-      T -= lattice_arm(n).cross(f);
-    }
-    const body::Vec3 g(g_lat_[0], g_lat_[1], g_lat_[2]);
     if (free_slip_) {
       pressure_load(F, T);
     } else {
+      const std::size_t N = grid_.block.padded_cells();
+      const Inside after = inside_momentum();
+      for (std::size_t n : field_.cells) {
+        const body::Vec3 f(field_.force[n], field_.force[N + n], field_.force[2 * N + n]);
+        F -= f;
+        T -= lattice_arm(n).cross(f);
+      }
+      const body::Vec3 g(g_lat_[0], g_lat_[1], g_lat_[2]);
       F += after.momentum - previous_.momentum - after.mass * g;
       T += after.angular - previous_.angular - after.weight_moment_arm.cross(g);
+      previous_ = after;
     }
-    previous_ = after;
     const double fs = units_.rho0 * std::pow(units_.dx, 4) / (units_.dt * units_.dt);
     force_ = F * fs * mirror_factor_;
     torque_ = T * fs * units_.dx * mirror_factor_;
@@ -286,9 +286,9 @@ class BodyCoupling {
         const double uw = s.wall_velocity[std::size_t(a)];
         upn += up[a] * s.normal[std::size_t(a)];
         uwn += uw * s.normal[std::size_t(a)];
-        field_.velocity[a * N + s.cell] = uw - (up[a] - uw) * 0.5 * s.depth;
+        if (!free_slip_) field_.velocity[a * N + s.cell] = uw - (up[a] - uw) * 0.5 * s.depth;
       }
-      if (free_slip_) {  // the normal part as above, the tangential part the probe's
+      if (free_slip_) {  // the normal part extrapolated as above, the tangential part the probe's
         const double un = uwn - (upn - uwn) * 0.5 * s.depth;
         for (int a = 0; a < 3; ++a) {
           const double na = s.normal[std::size_t(a)];
@@ -331,13 +331,11 @@ class BodyCoupling {
     return {gn, P, rho_p};
   }
 
-  // The load on a free-slip body (see the header): -sum p n dA over the outermost surface cells, p
-  // = p* rho c_s^2 at the probe less the hydrostatic head over the L - d cells to the surface; the
+  // The load on a free-slip body (see the header), added to F and T (zero on entry): -sum p n dA
+  // over the outermost surface cells, p = p* rho c_s^2 at the probe less the hydrostatic head over the L - d cells to the surface; the
   // torque about x_G with the arm to the surface point below the cell. Lattice units.
   void pressure_load(body::Vec3& F, body::Vec3& T) {
     solver_.prepare_read();
-    F.setZero();
-    T.setZero();
     // The area per cell: a, the same for all outer cells, from the divergence theorem,
     // a sum (r . n) = 3 V over the surface (r from x_G; a symmetry plane through x_G adds nothing),
     // V the body's volume on the grid (sum of the volume fractions). One cell face per cell would

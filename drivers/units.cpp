@@ -18,7 +18,6 @@ static double body_boundary_layer_cells(const CaseSpec& c) {
   return re > 0 ? 5.0 * L / std::sqrt(re) / c.dx : 1e30;
 }
 
-
 Conversion derive_conversion(const CaseSpec& c) {
   Conversion v;
   Units& u = v.units;
