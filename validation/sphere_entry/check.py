@@ -59,6 +59,38 @@ def cavity_depth(snap, dx, yc, radius=0.0127, y0=-0.20):
     return float(-Y[air].min()) if air.any() else 0.0
 
 
+def connected_cavity_depth(snap, dx, yc, radius=0.0127, y0=-0.20):
+    """As cavity_depth, but only the air that is a cavity: connected (6-neighbour, in 3D, through air outside
+    the sphere) to the atmosphere above y = 0 or to the sphere (air within 2 dx of its surface). Air bubbles
+    that have left both are not counted. 3D window: within 2 radii of the axis, above the centre yc."""
+    phi = snap["phase"]
+    nz, ny, nx = phi.shape
+    x = (np.arange(nx) + 0.5) * dx
+    y = y0 + (np.arange(ny) + 0.5) * dx
+    z = (np.arange(nz) + 0.5) * dx
+    Z, Y, X = np.meshgrid(z, y, x, indexing="ij")
+    r = np.sqrt(X ** 2 + (Y - yc) ** 2 + Z ** 2)
+    air = (phi < 0.5) & (r > radius)
+    reach = air & ((Y > 0.0) | (r <= radius + 2 * dx))
+    count = int(reach.sum())
+    while True:  # flood fill by repeated dilation within the air
+        g = reach.copy()
+        g[1:] |= reach[:-1]
+        g[:-1] |= reach[1:]
+        g[:, 1:] |= reach[:, :-1]
+        g[:, :-1] |= reach[:, 1:]
+        g[:, :, 1:] |= reach[:, :, :-1]
+        g[:, :, :-1] |= reach[:, :, 1:]
+        g &= air
+        n = int(g.sum())
+        reach = g
+        if n == count:
+            break
+        count = n
+    win = reach & (np.hypot(X, Z) < 2 * radius) & (Y > yc) & (Y < 0) & (r > radius + 2 * dx)
+    return float(-Y[win].min()) if win.any() else 0.0
+
+
 def contact_line_angle(snap, dx, yc, radius=0.0127, y0=-0.20):
     """Polar angle (degrees from the sphere's lowest point) where the fluid one cell outside the sphere
     turns from water to air, on the symmetry plane z = 0: phi interpolated (bilinear) on the circle
@@ -151,6 +183,9 @@ def main():
             yc = float(np.interp(s40["time"], b["time_s"], y))
             depth40 = cavity_depth(s40, dx, yc)
             note40 = "deepest air above the sphere, z = 0 plane; centre at %.2f cm" % (-1e2 * yc)
+            res.report("sphere_entry %g deg: cavity depth 40 ms after the entry, D = %.1f cells, connected air only (m)"
+                       % (theta, 0.0254 / dx), connected_cavity_depth(s40, dx, yc),
+                       note="air connected to the atmosphere or the sphere; bubbles left out (reported, not required)")
             if theta == 120.0:
                 res.report("sphere_entry 120 deg: cavity depth 40 ms after the entry, D = %.1f cells (m)" % (0.0254 / dx),
                            depth40, note=note40)
