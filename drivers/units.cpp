@@ -4,24 +4,14 @@
 #include <fmt/format.h>
 
 #include "lbm/wall_floor.hpp"
+#include "model.hpp"
 #include "toml_reader.hpp"
 
 namespace leap::drivers {
 
-// Whether two bounce-back walls meet at an edge (lbm/wall_floor.hpp): walls on two axes at least;
-// velocity inlets and outlets are no walls there.
-static bool walls_meet(const CaseSpec& c) {
-  int axes = 0;
-  for (int a = 0; a < 3; ++a)
-    for (int side = 0; side < 2; ++side) {
-      const FaceSpec& f = c.faces[2 * a + side];
-      if (!f.inflow_outflow && (f.type == lbm::FaceType::no_slip || f.type == lbm::FaceType::moving_wall)) {
-        ++axes;
-        break;
-      }
-    }
-  return axes >= 2;
-}
+// Whether two bounce-back walls meet at an edge: the test of the solvers' wall floor
+// (lbm/wall_floor.hpp) on the faces they get (a velocity inlet or outlet is no wall there).
+static bool walls_meet(const CaseSpec& c, const Units& u) { return lbm::walls_meet(lattice_faces(c, u)); }
 
 // The laminar boundary-layer thickness on a body, about 5 L / sqrt(Re) with L the body's largest
 // extent and Re = peak_speed L / nu of the (heavy) fluid, in cells: whether a no-slip surface is
@@ -106,12 +96,6 @@ Conversion derive_conversion(const CaseSpec& c) {
                                      !c.two_phase                         ? ""
                                      : c.two_phase->les_model != "none" ? " and the LES"
                                                                           : " alone: consider [les] model = \"vreman\""));
-  if (!c.two_phase && v.tau - 0.5 < 0.02) {  // the single-phase kernel has no wall floor (lbm/wall_floor.hpp)
-    if (walls_meet(c) && c.collision == lbm::CollisionKind::central_moment)
-      v.warnings.push_back(fmt::format("tau - 1/2 = {:.2e} with walls that meet at an edge: the single-phase central-moment kernel "
-                                       "blew up there at 1.3e-3 and below (a sound wave along the edge; lbm/wall_floor.hpp)",
-                                       v.tau - 0.5));
-  }
   if (v.tau > 3.0)
     v.warnings.push_back(fmt::format("tau = {:.3f} > 3: bounce-back walls lose accuracy; reduce dt", v.tau));
   if (v.acceleration_lattice > 1e-3)
@@ -169,10 +153,11 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
       if (c.faces[k].contact_angle != 90)
         s += fmt::format("wetting     {}: contact angle {} degrees\n", lbm::face_name(k), c.faces[k].contact_angle);
   }
-  if (c.two_phase) {  // the wall floor of lbm/wall_floor.hpp, where it raises a fluid's tau
-    const bool walls = walls_meet(c);
-    const double least = c.two_phase->one_fluid ? v.tau - 0.5 : std::min(v.tau, v.tau_light) - 0.5;
-    if (walls && least < lbm::kWallTauFloor)
+  // The wall floor of lbm/wall_floor.hpp, where it raises a fluid's tau: the two-phase kernel, and
+  // the single-phase central-moment one.
+  if (c.two_phase || c.collision == lbm::CollisionKind::central_moment) {
+    const double least = !c.two_phase || c.two_phase->one_fluid ? v.tau - 0.5 : std::min(v.tau, v.tau_light) - 0.5;
+    if (walls_meet(c, u) && least < lbm::kWallTauFloor)
       s += fmt::format("walls       tau - 1/2 >= {} in the fluid cells next to a wall (here from {:.3g}): below about 0.02 an edge "
                        "where two bounce-back walls meet is unstable (lbm/wall_floor.hpp)\n", lbm::kWallTauFloor, least);
   }

@@ -9,6 +9,7 @@
 
 #include "block.hpp"
 #include "boundary.hpp"
+#include "wall_floor.hpp"
 
 namespace leap::lbm {
 
@@ -25,6 +26,9 @@ struct SinglePhaseConfig {
   double omega = 1.0;              // 1 / tau (shear)
   double trt_magic = 3.0 / 16.0;   // TRT Lambda
   double omega_bulk = 1.0;         // central moment: bulk rate
+  // Central moment: least tau - 1/2 in the cells next to a no-slip or moving wall where two walls
+  // meet (wall_floor.hpp); 0 switches the floor off.
+  double wall_tau_floor = kWallTauFloor;
   std::array<double, 3> force{0, 0, 0};  // body-force density, lattice units
 };
 

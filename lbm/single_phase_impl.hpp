@@ -1,12 +1,29 @@
 #pragma once
 // The typed solver behind SinglePhase; instantiated in single_phase_<lattice>_<real>.cpp.
+#include <cstdint>
 #include <stdexcept>
+#include <type_traits>
+#include <vector>
 
 #include "collision.hpp"
 #include "single_phase.hpp"
 #include "stream_collide.hpp"
+#include "wall_floor.hpp"
 
 namespace leap::lbm {
+
+// The central-moment collision with the wall floor of wall_floor.hpp: the cells marked in wall take
+// omega_wall (a larger tau) instead of omega.
+template <class D, class T, bool Forced>
+struct CentralMomentWallFloor {
+  CentralMoment<D, T, Forced> op;
+  T omega_wall;
+  const std::uint8_t* wall;
+
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&f)[D::Q], std::size_t n) const {
+    central_moment_collide<D, T, Forced>(f, wall[n] ? omega_wall : op.omega, op.omega_bulk, op.F);
+  }
+};
 
 template <class D, class T, template <class, class, bool> class Op>
 class SinglePhaseImpl final : public SinglePhase {
@@ -14,6 +31,13 @@ class SinglePhaseImpl final : public SinglePhase {
   explicit SinglePhaseImpl(const SinglePhaseConfig& c)
       : SinglePhase(c), pop_(c.block), links_(make_boundary_links<D>(c.block, c.faces)) {
     forced_ = c.force[0] != 0 || c.force[1] != 0 || c.force[2] != 0;
+    // The wall floor (wall_floor.hpp), for the central-moment operator whose tau - 1/2 lies below it:
+    // the mask stays empty (and the kernel the plain one) unless two walls meet.
+    if constexpr (std::is_same_v<Op<D, T, false>, CentralMoment<D, T, false>>)
+      if (1.0 / c.omega - 0.5 < c.wall_tau_floor) {
+        wall_cells_ = wall_cell_mask(c.block, c.faces);
+        omega_wall_ = 1.0 / (0.5 + c.wall_tau_floor);
+      }
   }
 
   int q() const override { return D::Q; }
@@ -86,14 +110,21 @@ class SinglePhaseImpl final : public SinglePhase {
     return op;
   }
 
-  template <class C>
-  void run(const C& op) {
+  template <bool Forced>
+  void run(const Op<D, T, Forced>& op) {
+    if constexpr (std::is_same_v<Op<D, T, Forced>, CentralMoment<D, T, Forced>>)
+      if (!wall_cells_.empty()) {
+        collide_stream<D, T>(pop_, links_, CentralMomentWallFloor<D, T, Forced>{op, T(omega_wall_), wall_cells_.data()});
+        return;
+      }
     collide_stream<D, T>(pop_, links_, op);
   }
 
   mutable Populations<D, T> pop_;  // mutable: macroscopic() refreshes ghost slots (a boundary cache)
   BoundaryLinks links_;
   bool forced_ = false;
+  std::vector<std::uint8_t> wall_cells_;  // wall_floor.hpp: 1 next to a wall; empty unless the floor applies
+  double omega_wall_ = 1.0;
 };
 
 template <class D, class T>

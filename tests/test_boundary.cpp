@@ -5,7 +5,10 @@
 // and periodic faces are translation invariant.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "lbm/single_phase.hpp"
@@ -206,4 +209,71 @@ TEST(Macroscopic, OddAndEvenStepsGiveTheCurrentTimeLevel) {
   }
   for (std::size_t k = 0; k + 2 < amp.size(); ++k) EXPECT_NEAR(amp[k + 1] / amp[k], amp[k + 2] / amp[k + 1], 1e-6);
   EXPECT_LT(amp[1], amp[0]);
+}
+
+namespace {
+
+// A closed box of nearly inviscid fluid under a body force, started at rest and uniform: D3Q27,
+// central moments, tau - 1/2 = 1.3e-5 (the air of a 20-cell box of 0.5 m at a lattice velocity of
+// 0.05 for 7 m/s). Gives the largest speed over the run (infinity once it is not finite) and the
+// last fields.
+struct BoxRun {
+  double peak = 0;
+  FlowField f;
+};
+
+BoxRun box_run(double wall_tau_floor, int steps, std::array<FaceType, 6> types) {
+  const int n = 20;
+  SinglePhaseConfig c = config(n, n, n, LatticeKind::d3q27, CollisionKind::central_moment);
+  c.omega = 1.0 / (0.5 + 1.3e-5);
+  c.force = {0.0, -1.26e-5, 0.0};
+  c.wall_tau_floor = wall_tau_floor;
+  for (int k = 0; k < 6; ++k) c.faces[std::size_t(k)].type = types[std::size_t(k)];
+  auto s = make_single_phase(c);
+  BoxRun r;
+  FlowField& f = r.f;
+  f.resize(n, n, n);
+  s->initialize_equilibrium(f);
+  for (int step = 1; step <= steps; ++step) {
+    s->step();
+    if (step % 50) continue;
+    s->macroscopic(f);
+    for (std::size_t k = 0; k < f.ux.size(); ++k) {
+      const double v = std::sqrt(f.ux[k] * f.ux[k] + f.uy[k] * f.uy[k] + f.uz[k] * f.uz[k]);
+      if (!std::isfinite(v)) {
+        r.peak = std::numeric_limits<double>::infinity();
+        return r;
+      }
+      r.peak = std::max(r.peak, v);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// The wall floor of lbm/wall_floor.hpp in the single-phase central-moment kernel: where two no-slip
+// walls meet at an edge, this box blew up at step 1428 without the floor (the CLI on the same case,
+// docs/collision.md, "Walls at small tau"). The bound: the body force g started on a uniform fluid
+// sets off sound waves of about g L / c_s (4.4e-4 here) that a nearly inviscid fluid keeps; the run
+// must stay within ten times that.
+TEST(WallFloor, CentralMomentBoxWithEdgesStaysStillAtSmallTau) {
+  const double bound = 10 * 1.26e-5 * 20 / std::sqrt(1.0 / 3.0);
+  const BoxRun r = box_run(kWallTauFloor, 4000, {FaceType::no_slip, FaceType::no_slip, FaceType::no_slip,
+                                                 FaceType::no_slip, FaceType::no_slip, FaceType::no_slip});
+  EXPECT_LT(r.peak, bound);
+}
+
+// Where walls lie on one axis only (no edge), the floor leaves the kernel as it is: bitwise the same
+// fields with and without it.
+TEST(WallFloor, NoEdgeNoFloor) {
+  const std::array<FaceType, 6> channel{FaceType::periodic, FaceType::periodic, FaceType::no_slip,
+                                        FaceType::no_slip,  FaceType::periodic, FaceType::periodic};
+  const BoxRun with = box_run(kWallTauFloor, 200, channel), without = box_run(0.0, 200, channel);
+  ASSERT_GT(with.peak, 0.0);
+  for (std::size_t k = 0; k < with.f.ux.size(); ++k) {
+    ASSERT_EQ(with.f.ux[k], without.f.ux[k]);
+    ASSERT_EQ(with.f.uy[k], without.f.uy[k]);
+    ASSERT_EQ(with.f.rho[k], without.f.rho[k]);
+  }
 }
