@@ -157,9 +157,10 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   // the single-phase central-moment one.
   if (c.two_phase || c.collision == lbm::CollisionKind::central_moment) {
     const double least = !c.two_phase || c.two_phase->one_fluid ? v.tau - 0.5 : std::min(v.tau, v.tau_light) - 0.5;
-    if (walls_meet(c, u) && least < lbm::kWallTauFloor)
-      s += fmt::format("walls       tau - 1/2 >= {} in the fluid cells next to a wall (here from {:.3g}): below about 0.02 an edge "
-                       "where two bounce-back walls meet is unstable (lbm/wall_floor.hpp)\n", lbm::kWallTauFloor, least);
+    const double floor = c.two_phase ? lbm::kWallTauFloor : lbm::kSinglePhaseWallTauFloor;
+    if (walls_meet(c, u) && least < floor)
+      s += fmt::format("walls       tau - 1/2 >= {} in the fluid cells next to a wall (here from {:.3g}): at small tau an edge "
+                       "where two bounce-back walls meet is unstable (lbm/wall_floor.hpp)\n", floor, least);
   }
   if (c.body) {
     const BodySpec& b = *c.body;

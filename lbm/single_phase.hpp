@@ -28,7 +28,7 @@ struct SinglePhaseConfig {
   double omega_bulk = 1.0;         // central moment: bulk rate
   // Central moment: least tau - 1/2 in the cells next to a no-slip or moving wall where two walls
   // meet (wall_floor.hpp); 0 switches the floor off.
-  double wall_tau_floor = kWallTauFloor;
+  double wall_tau_floor = kSinglePhaseWallTauFloor;
   std::array<double, 3> force{0, 0, 0};  // body-force density, lattice units
 };
 

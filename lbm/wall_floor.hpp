@@ -27,7 +27,16 @@
 
 namespace leap::lbm {
 
-inline constexpr double kWallTauFloor = 0.03;
+inline constexpr double kWallTauFloor = 0.03;  // two-phase kernel (velocity_based.hpp)
+
+// The single-phase central-moment kernel's floor, lower. Measured (docs/collision.md, "Walls at
+// small tau"): the linear analysis of the rest state (docs/experiments/edge_stability.cpp) at
+// tau - 1/2 = 1e-5 finds a growing mode in a closed 4^3 box with the floor at 0.01 and none at
+// 0.015, 0.02 or 0.03; a closed 20^3 box with a standing sound wave blew up at step 8316 with the
+// floor at 0.01 and ran 22,400 steps at 0.02. 0.03 would raise the wall viscosity of cases that
+// need little: the 64-cell lid-driven cavity (tau - 1/2 = 0.0192) left Ghia's profiles by 7.7%
+// with it (6% allowed), and by 2.87% at 0.02 (2.84% without a floor).
+inline constexpr double kSinglePhaseWallTauFloor = 0.02;
 
 // A bounce-back wall: no-slip, or a moving wall sliding in its own plane (a velocity inlet or outlet,
 // a moving wall with a normal velocity, is none here).

@@ -259,7 +259,7 @@ BoxRun box_run(double wall_tau_floor, int steps, std::array<FaceType, 6> types) 
 // must stay within ten times that.
 TEST(WallFloor, CentralMomentBoxWithEdgesStaysStillAtSmallTau) {
   const double bound = 10 * 1.26e-5 * 20 / std::sqrt(1.0 / 3.0);
-  const BoxRun r = box_run(kWallTauFloor, 4000, {FaceType::no_slip, FaceType::no_slip, FaceType::no_slip,
+  const BoxRun r = box_run(kSinglePhaseWallTauFloor, 4000, {FaceType::no_slip, FaceType::no_slip, FaceType::no_slip,
                                                  FaceType::no_slip, FaceType::no_slip, FaceType::no_slip});
   EXPECT_LT(r.peak, bound);
 }
@@ -269,7 +269,7 @@ TEST(WallFloor, CentralMomentBoxWithEdgesStaysStillAtSmallTau) {
 TEST(WallFloor, NoEdgeNoFloor) {
   const std::array<FaceType, 6> channel{FaceType::periodic, FaceType::periodic, FaceType::no_slip,
                                         FaceType::no_slip,  FaceType::periodic, FaceType::periodic};
-  const BoxRun with = box_run(kWallTauFloor, 200, channel), without = box_run(0.0, 200, channel);
+  const BoxRun with = box_run(kSinglePhaseWallTauFloor, 200, channel), without = box_run(0.0, 200, channel);
   ASSERT_GT(with.peak, 0.0);
   for (std::size_t k = 0; k < with.f.ux.size(); ++k) {
     ASSERT_EQ(with.f.ux[k], without.f.ux[k]);
