@@ -17,8 +17,9 @@
 // top at 54 ms) and why the ballistic case had free-slip walls.
 // What the floor does to the physics: the wall's boundary layer at these tau is far thinner than a
 // cell (the solver warns about it), so the first cell is no resolved boundary layer either way; the
-// floor raises the viscosity there to nu = 0.01 lattice units (tau - 1/2 = 0.03), a wall friction
-// the flow away from the wall does not see. Cases whose fluid has tau - 1/2 >= 0.03 are unchanged.
+// floor raises the viscosity there to nu = 0.01 lattice units (tau - 1/2 = 0.03; 0.02 in the
+// single-phase kernel, below), a wall friction the flow away from the wall does not see. Cases
+// whose fluid has tau - 1/2 at or above the floor are unchanged.
 #include <cstdint>
 #include <vector>
 
