@@ -170,6 +170,30 @@ void require_closed(TriangleMesh& m, const std::string& what, std::string* note)
 }
 
 MeshShape::MeshShape(TriangleMesh m, std::string name) : mesh_(std::move(m)), name_(std::move(name)) {
+  const std::size_t F = mesh_.faces.size();
+  // Each edge's two (face, edge slot) uses, for the edge pseudonormals.
+  for (const auto& [key, e] : edge_map(mesh_))
+    for (int side = 0; side < 2; ++side) {
+      const auto& q = mesh_.faces[std::size_t(e.face[side])];
+      for (int k = 0; k < 3; ++k) {
+        const int a = q[std::size_t(k)], b = q[std::size_t((k + 1) % 3)];
+        if (std::min(a, b) == key.first && std::max(a, b) == key.second) edge_slot_.push_back({e.face[0], e.face[1], e.face[side], k});
+      }
+    }
+  surface_changed();
+  order_.resize(F);
+  std::iota(order_.begin(), order_.end(), 0);
+  std::vector<Vec3> centres(F);
+  for (std::size_t f = 0; f < F; ++f) {
+    const auto& q = mesh_.faces[f];
+    centres[f] = (mesh_.vertices[std::size_t(q[0])] + mesh_.vertices[std::size_t(q[1])] + mesh_.vertices[std::size_t(q[2])]) / 3.0;
+  }
+  nodes_.reserve(2 * F);
+  if (F > 0) build(0, int(F), centres);
+}
+
+// Mass properties and the face, edge and vertex pseudonormals of the current vertices.
+void MeshShape::surface_changed() {
   mass_ = mesh_mass_properties(mesh_);
   const std::size_t F = mesh_.faces.size();
   face_normal_.resize(F);
@@ -186,25 +210,29 @@ MeshShape::MeshShape(TriangleMesh m, std::string name) : mesh_(std::move(m)), na
       vertex_normal_[std::size_t(q[std::size_t(k)])] += angle * face_normal_[f];
     }
   }
-  for (const auto& [key, e] : edge_map(mesh_)) {
-    const Vec3 n = face_normal_[std::size_t(e.face[0])] + face_normal_[std::size_t(e.face[1])];
-    for (int side = 0; side < 2; ++side) {
-      const auto& q = mesh_.faces[std::size_t(e.face[side])];
-      for (int k = 0; k < 3; ++k) {
-        const int a = q[std::size_t(k)], b = q[std::size_t((k + 1) % 3)];
-        if (std::min(a, b) == key.first && std::max(a, b) == key.second) edge_normal_[std::size_t(e.face[side])][std::size_t(k)] = n;
-      }
+  for (const auto& [f0, f1, f, k] : edge_slot_)
+    edge_normal_[std::size_t(f)][std::size_t(k)] = face_normal_[std::size_t(f0)] + face_normal_[std::size_t(f1)];
+}
+
+void MeshShape::set_vertices(const std::vector<Vec3>& vertices) {
+  if (vertices.size() != mesh_.vertices.size())
+    throw MeshError(name_ + ": set_vertices needs " + std::to_string(mesh_.vertices.size()) + " vertices, got " +
+                    std::to_string(vertices.size()));
+  mesh_.vertices = vertices;
+  surface_changed();
+  // Refit: every node's box from its children's (nodes are stored parents first), leaves from their faces.
+  for (std::size_t i = nodes_.size(); i-- > 0;) {
+    Node& n = nodes_[i];
+    Aabb box;
+    if (n.left < 0) {
+      for (int k = n.first; k < n.first + n.count; ++k)
+        for (int j = 0; j < 3; ++j) box.add(mesh_.vertices[std::size_t(mesh_.faces[std::size_t(order_[std::size_t(k)])][std::size_t(j)])]);
+    } else {
+      box.add(nodes_[std::size_t(n.left)].box);
+      box.add(nodes_[std::size_t(n.right)].box);
     }
+    n.box = box;
   }
-  order_.resize(F);
-  std::iota(order_.begin(), order_.end(), 0);
-  std::vector<Vec3> centres(F);
-  for (std::size_t f = 0; f < F; ++f) {
-    const auto& q = mesh_.faces[f];
-    centres[f] = (mesh_.vertices[std::size_t(q[0])] + mesh_.vertices[std::size_t(q[1])] + mesh_.vertices[std::size_t(q[2])]) / 3.0;
-  }
-  nodes_.reserve(2 * F);
-  if (F > 0) build(0, int(F), centres);
 }
 
 int MeshShape::build(int first, int count, std::vector<Vec3>& centres) {

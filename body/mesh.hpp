@@ -66,6 +66,11 @@ class MeshShape final : public Shape {
   Aabb bounds() const override { return nodes_.empty() ? Aabb{} : nodes_[0].box; }
   std::string describe() const override;
   const TriangleMesh& mesh() const { return mesh_; }
+  // Moves the vertices (same count and faces; the surface must stay closed and not self-intersect):
+  // normals and mass properties are recomputed and the bounding-volume tree is refitted, not rebuilt
+  // (its topology stays that of the first vertices, so queries stay exact and only slow down if the
+  // surface deforms far).
+  void set_vertices(const std::vector<Vec3>& vertices);
 
  private:
   struct Node {
@@ -74,6 +79,7 @@ class MeshShape final : public Shape {
     int first = 0, count = 0;   // leaf: range in order_
   };
   int build(int first, int count, std::vector<Vec3>& centres);
+  void surface_changed();
   void closest(int node, const Vec3& p, double& best2, int& face, Vec3& point, int& feature) const;
 
   TriangleMesh mesh_;
@@ -84,6 +90,7 @@ class MeshShape final : public Shape {
   std::vector<Vec3> face_normal_;                   // unit
   std::vector<std::array<Vec3, 3>> edge_normal_;    // per face, edge (v_k, v_k+1): sum of the two face normals
   std::vector<Vec3> vertex_normal_;                 // angle-weighted sum of face normals
+  std::vector<std::array<int, 4>> edge_slot_;       // per edge use: its two faces, the face using it, the edge's slot there
 };
 
 }  // namespace leap::body

@@ -74,10 +74,25 @@ RigidBody::RigidBody(double mass, const Eigen::Matrix3d& inertia_body, const Rig
 
 RigidBody::~RigidBody() = default;
 
-void RigidBody::set_inertia(const Eigen::Matrix3d& inertia_body) {
+void RigidBody::set_inertia(const Eigen::Matrix3d& inertia_body, const Eigen::Matrix3d& rate) {
   if (const std::string e = check_inertia(inertia_body); !e.empty()) throw std::invalid_argument("rigid body: " + e);
+  if (!rate.allFinite()) throw std::invalid_argument("rigid body: the inertia rate has non-finite entries");
   J_ = inertia_body;
   J_inv_ = inertia_body.inverse();
+  J_rate_ = rate;
+  deforming_ = !rate.isZero(0.0);
+}
+
+std::optional<double> RigidBody::imposed_velocity(int axis) const {
+  const Dof d = trans_[std::size_t(axis)];
+  if (d == Dof::free) return std::nullopt;
+  return d == Dof::fixed ? 0.0 : trans_fn_[std::size_t(axis)](t_);
+}
+
+std::optional<double> RigidBody::imposed_angular_velocity(int axis) const {
+  const Dof d = rot_[std::size_t(axis)];
+  if (d == Dof::free) return std::nullopt;
+  return d == Dof::fixed ? 0.0 : rot_fn_[std::size_t(axis)](t_);
 }
 
 void RigidBody::set_translation(int axis, Dof dof, VelocityFn fn) {
@@ -98,6 +113,23 @@ void RigidBody::set_rotation(int axis, Dof dof, VelocityFn fn) {
   state_.L = (state_.q.toRotationMatrix() * J_ * state_.q.toRotationMatrix().transpose()) * omega_of(state_.q, state_.L);
 }
 
+void RigidBody::on_event(const std::string& name, EventAction action) {
+  if (!action) throw std::invalid_argument("rigid body: an event action must be callable");
+  actions_.emplace_back(name, std::move(action));
+}
+
+// The actions of the events hit at time() (state() there); whether any ran.
+bool RigidBody::run_actions(const std::vector<EventHit>& hits) {
+  bool ran = false;
+  for (const EventHit& h : hits)
+    for (const auto& [name, action] : actions_)
+      if (name == h.name) {
+        action(h, *this);
+        ran = true;
+      }
+  return ran;
+}
+
 void RigidBody::add_event(const EventSpec& e) {
   if (e.axis < 0 || e.axis > 2) throw std::invalid_argument("rigid body: event axis must be 0, 1 or 2");
   events_.push_back(e);
@@ -111,8 +143,10 @@ Eigen::Vector3d RigidBody::omega_of(const Eigen::Quaterniond& q, const Eigen::Ve
 }
 
 Eigen::Vector3d RigidBody::omega_constrained(const Eigen::Matrix3d& R, const Eigen::Vector3d& L, double t) const {
-  if (rot_[0] == Dof::free && rot_[1] == Dof::free && rot_[2] == Dof::free) return R * (J_inv_ * (R.transpose() * L));
-  const Eigen::Matrix3d J = R * J_ * R.transpose();
+  const Eigen::Matrix3d Jb = deforming_ ? Eigen::Matrix3d(J_ + (t - t_) * J_rate_) : J_;
+  if (rot_[0] == Dof::free && rot_[1] == Dof::free && rot_[2] == Dof::free)
+    return deforming_ ? Eigen::Vector3d(R * (Jb.inverse() * (R.transpose() * L))) : Eigen::Vector3d(R * (J_inv_ * (R.transpose() * L)));
+  const Eigen::Matrix3d J = R * Jb * R.transpose();
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   int fr[3], nf = 0;
   for (int a = 0; a < 3; ++a) {
@@ -238,8 +272,20 @@ std::vector<EventHit> RigidBody::advance(double dt, const LoadFn& loads) {
     if (flag == CV_ROOT_RETURN) {
       std::vector<int> found(std::size_t(c.roots), 0);
       check(CVodeGetRootInfo(c.mem, found.data()), "CVodeGetRootInfo");
+      std::vector<EventHit> now;
       for (int i = 0; i < c.roots; ++i)
-        if (found[std::size_t(i)] != 0) hits.push_back({events_[std::size_t(i)].name, t, unpack(N_VGetArrayPointer(c.y))});
+        if (found[std::size_t(i)] != 0) now.push_back({events_[std::size_t(i)].name, t, unpack(N_VGetArrayPointer(c.y))});
+      hits.insert(hits.end(), now.begin(), now.end());
+      if (!actions_.empty()) {
+        // The actions see the body at the root time; the integration restarts from there.
+        state_ = unpack(N_VGetArrayPointer(c.y));
+        if (deforming_) J_ += (t - t_) * J_rate_;
+        t_ = t;
+        if (run_actions(now)) {
+          pack(state_, N_VGetArrayPointer(c.y));
+          check(CVodeReInit(c.mem, t_, c.y), "CVodeReInit");
+        }
+      }
       if (t < t_end) continue;
     }
     break;
@@ -250,6 +296,7 @@ std::vector<EventHit> RigidBody::advance(double dt, const LoadFn& loads) {
   c.loads = nullptr;
   state_ = unpack(N_VGetArrayPointer(c.y));
   state_.q.normalize();
+  if (deforming_) J_ += (t_end - t_) * J_rate_;  // J_b at the new time() (until the next set_inertia)
   t_ = t_end;
   for (int a = 0; a < 3; ++a) {
     if (trans_[std::size_t(a)] == Dof::prescribed) state_.P[a] = mass_ * trans_fn_[std::size_t(a)](t_);

@@ -5,18 +5,22 @@
 // momentum L about x_G, both in the world frame:
 //   dx_G/dt = P / m,   dq/dt = 1/2 (0, omega) q,   dP/dt = F + m g,   dL/dt = T,
 //   omega = R J_b^-1 R^T L,
-// with J_b the inertia tensor in the body frame, which may change between calls (a deforming
-// body). Loads F, T (world frame, torque about x_G) come from a callback evaluated at CVODE's
+// with J_b the inertia tensor in the body frame, which may change in time (a deforming body:
+// set_inertia gives J_b and dJ_b/dt at the start of the next advance, and J_b is linear in t over it). Loads F, T (world frame, torque about x_G) come from a callback evaluated at CVODE's
 // internal times, so a caller can hold them constant over a fluid step or interpolate them.
 // Degrees of freedom per world axis: free, fixed (velocity zero), or prescribed (a velocity
 // function of time); the momentum of a constrained axis follows the constraint, not the loads.
 // Events: root functions on a coordinate of x_G (for instance "y_G crosses 4.5 m upward"), located
-// by CVODE's root finding to its tolerance and returned with their time and state.
+// by CVODE's root finding to its tolerance and returned with their time and state. An event may
+// carry actions (on_event): they run at the root time, with the state there, and may change the
+// degrees of freedom (a prescribed velocity switched to another function, say); the integration
+// then restarts from the root time, so the change takes effect there and not at the end of the step.
 // SI units throughout (the driver converts from lattice units). CVODE's memory is kept between
 // calls and reinitialised at each advance(), since the loads are discontinuous between fluid steps.
 #include <array>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +57,10 @@ struct EventHit {
   RigidBodyState state;
 };
 
+class RigidBody;
+// What an event does when it happens: hit.time is the root time, body.state() the state there.
+using EventAction = std::function<void(const EventHit& hit, RigidBody& body)>;
+
 struct RigidBodyOptions {
   double relative_tolerance = 1e-12;
   double absolute_tolerance = 1e-14;  // scaled per component by the body's length and velocity (see .cpp)
@@ -75,7 +83,15 @@ class RigidBody {
   void set_translation(int axis, Dof dof, VelocityFn fn = nullptr);
   void set_rotation(int axis, Dof dof, VelocityFn fn = nullptr);
   void add_event(const EventSpec& e);
-  void set_inertia(const Eigen::Matrix3d& inertia_body);  // takes effect at the next advance()
+  // Registers an action on the event of that name (one that add_event added, or will add); actions
+  // run in the order they were registered.
+  void on_event(const std::string& name, EventAction action);
+  // Takes effect at the next advance(): J_b(t) = inertia_body + (t - time()) rate over it.
+  void set_inertia(const Eigen::Matrix3d& inertia_body, const Eigen::Matrix3d& rate = Eigen::Matrix3d::Zero());
+  // The velocity a constrained axis imposes at time(): 0 for a fixed one, its function for a
+  // prescribed one; nothing for a free axis.
+  std::optional<double> imposed_velocity(int axis) const;
+  std::optional<double> imposed_angular_velocity(int axis) const;
 
   // Integrates from time() to time() + dt with the loads callback; returns the events passed.
   std::vector<EventHit> advance(double dt, const LoadFn& loads);
@@ -94,12 +110,14 @@ class RigidBody {
  private:
   struct Cvode;
   Eigen::Vector3d omega_of(const Eigen::Quaterniond& q, const Eigen::Vector3d& L) const;
+  bool run_actions(const std::vector<EventHit>& hits);
   Eigen::Vector3d omega_constrained(const Eigen::Matrix3d& R, const Eigen::Vector3d& L, double t) const;
   void pack(const RigidBodyState& s, double* y) const;
   RigidBodyState unpack(const double* y) const;
 
   double mass_;
-  Eigen::Matrix3d J_, J_inv_;
+  Eigen::Matrix3d J_, J_inv_, J_rate_ = Eigen::Matrix3d::Zero();
+  bool deforming_ = false;  // J_rate_ != 0: J_b(t) = J_ + (t - t_) J_rate_
   RigidBodyState state_;
   double t_;
   Eigen::Vector3d gravity_;
@@ -107,6 +125,7 @@ class RigidBody {
   std::array<Dof, 3> trans_{Dof::free, Dof::free, Dof::free}, rot_{Dof::free, Dof::free, Dof::free};
   std::array<VelocityFn, 3> trans_fn_{}, rot_fn_{};
   std::vector<EventSpec> events_;
+  std::vector<std::pair<std::string, EventAction>> actions_;
   std::unique_ptr<Cvode> cvode_;
   long steps_ = 0;
 };

@@ -138,6 +138,7 @@ std::unique_ptr<Model> sphere_entry_case(const std::string& lattice, const std::
     BodySpec b;
     b.shape_name = "sphere";
     b.shape = std::make_shared<body::Sphere>(0.0127);
+    b.kinematics = std::make_shared<body::RigidKinematics>(b.shape);
     b.density = 1140;
     b.position = {0, -0.02, 0};  // just under the surface: the coupling with water around the body
     b.velocity = {0, -2.17, 0};
@@ -226,7 +227,7 @@ int run_bench(const BenchOptions& o) {
                  two_phase_bytes(lat, prec));
           }
         }
-  // Issue 4: the body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
+  // The body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
   // the load, CVODE) per step, as a fraction of the same case's fluid step without the body.
   const bool body = std::find(o.models.begin(), o.models.end(), "body") != o.models.end();
   for (const auto& lat : body ? std::vector<std::string>{"D3Q27"} : std::vector<std::string>{})

@@ -149,6 +149,7 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
       s.fail("file", e.what());
     }
   }
+  b.kinematics = std::make_shared<body::RigidKinematics>(b.shape);
   b.density = s.required_number("density", 0, kHuge, true, "kg/m^3");
   auto pos = s.vec3("position", "m");
   if (!pos) s.fail("position", "missing required key: the centre of mass (m)");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "body/kinematics.hpp"
 #include "body/shapes.hpp"
 #include "lbm/boundary.hpp"
 #include "lbm/single_phase.hpp"
@@ -59,7 +60,7 @@ struct TwoPhaseSpec {
   double les_constant = 0;         // Vreman c or Smagorinsky C_s
 };
 
-// [body]: one immersed rigid body (DESIGN 4). The shape is built (and a mesh read and checked) when
+// [body]: one immersed body (DESIGN 4). The shape is built (and a mesh read and checked) when
 // the case is read, so that a bad body stops before any compute.
 struct BodyEventSpec {
   std::string name;
@@ -71,6 +72,9 @@ struct BodyEventSpec {
 struct BodySpec {
   std::string shape_name;                       // sphere, ellipsoid, box, cylinder, mesh
   std::shared_ptr<const body::Shape> shape;
+  // What the body is and how it moves (body/kinematics.hpp): a RigidKinematics of the shape, as read.
+  // The model built from the case takes it over (a deforming kinematics carries its own time).
+  std::shared_ptr<body::Kinematics> kinematics;
   std::string mesh_note;                        // what the mesh check did (e.g. reversed faces), or ""
   double density = 1000;                        // kg/m^3
   std::array<double, 3> position{0, 0, 0};      // m, centre of mass

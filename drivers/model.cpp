@@ -102,9 +102,10 @@ double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x) {
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v) {
   if (!c.two_phase) return std::make_unique<SinglePhaseModel>(c, v);
   const bool dbl = c.precision == lbm::Precision::float64;
-  if (c.two_phase->phase_lattice == "D3Q27") return make_two_phase_q27_d3q27_double(c, v);  // checked by read_case
-  if (c.lattice == lbm::LatticeKind::d3q19) return dbl ? make_two_phase_d3q19_double(c, v) : make_two_phase_d3q19_float(c, v);
-  return dbl ? make_two_phase_d3q27_double(c, v) : make_two_phase_d3q27_float(c, v);
+  if (c.two_phase->phase_lattice == "D3Q27") return make_two_phase_d3q27_d3q27_double(c, v);  // checked by read_case
+  if (c.lattice == lbm::LatticeKind::d3q19)
+    return dbl ? make_two_phase_d3q15_d3q19_double(c, v) : make_two_phase_d3q15_d3q19_float(c, v);
+  return dbl ? make_two_phase_d3q15_d3q27_double(c, v) : make_two_phase_d3q15_d3q27_float(c, v);
 }
 
 }  // namespace leap::drivers

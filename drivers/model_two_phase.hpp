@@ -6,18 +6,37 @@
 
 #include <fmt/format.h>
 
-#include "body_coupling.hpp"
+#include "body/coupling.hpp"
+#include "body_case.hpp"
 #include "freesurface/two_phase.hpp"
 #include "model.hpp"
 
 namespace leap::drivers {
+
+// The two-phase solver as the body coupling reads it (body/coupling.hpp).
+template <class Solver>
+class SolverAccess final : public body::FluidAccess {
+ public:
+  explicit SolverAccess(Solver& s) : s_(s) {}
+  const std::vector<double>& velocity() const override { return s_.velocity(); }
+  void prepare_read() override { s_.prepare_read(); }
+  double density(std::size_t n) const override { return s_.density_at(n); }
+  double pstar(std::size_t n) const override { return s_.pstar_at(n); }
+  std::array<double, 3> population_momentum(std::size_t n) const override { return s_.population_momentum(n); }
+  void set_solid_surface(const std::vector<lbm::SolidSurfaceCell>& cells) override { s_.phase().set_solid_ghosts(cells); }
+  void set_solid(lbm::SolidField* field) override { s_.set_solid(field); }
+
+ private:
+  Solver& s_;
+};
 
 template <class Dh, class Dg, class T>
 class TwoPhaseModel final : public Model {
  public:
   using Solver = freesurface::TwoPhase<Dh, Dg, T>;
 
-  TwoPhaseModel(const CaseSpec& c, const Conversion& v) : solver_(block(c), lattice_faces(c, v.units), params(c, v)) {
+  TwoPhaseModel(const CaseSpec& c, const Conversion& v)
+      : solver_(block(c), lattice_faces(c, v.units), params(c, v)), fluid_(solver_) {
     const TwoPhaseSpec& tp = *c.two_phase;
     const Units& u = v.units;
     lbm::FlowField f;
@@ -37,39 +56,53 @@ class TwoPhaseModel final : public Model {
           f.uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
         }
     hydrostatic_pressure(c, v, phi, pstar);
-    if (c.body) BodyCoupling<Solver>::initial_velocity(c, u, f.ux, f.uy, f.uz);
+    if (c.body) {
+      body_ = make_body(c);
+      body_initial_velocity(c, u, *body_, f.ux, f.uy, f.uz);
+    }
     solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
-    if (c.body) body_ = std::make_unique<BodyCoupling<Solver>>(c, v, solver_);
+    if (c.body) {
+      grid_ = body_grid(c, u);
+      coupling_ = std::make_unique<body::Coupling>(*body_, grid_, coupling_options(c, u), fluid_);
+      output_ = std::make_unique<BodyOutput>(*c.body);
+    }
     one_fluid_ = tp.one_fluid;
   }
 
+  // One time step of water and air with an immersed body (DESIGN 5); the diagnostics (stage 6)
+  // run on their own schedules in the run loop (run.cpp).
   void step() override {
-    if (body_) body_->before_step();
-    solver_.step();
-    if (body_) body_->after_step();
+    if (!coupling_) return solver_.step();
+    coupling_->place(fluid_);                          // 1. body placement: shape at t^n, map, ghost targets, wetting cells
+    solver_.phase_field_step();                        // 2. phase field: h collide-stream with u^n -> phi^{n+1}
+    solver_.hydrodynamics_step();                      // 3. hydrodynamics with the body forcing: g collide-stream
+    const body::Loads loads = coupling_->load(fluid_);  // 4. load: forcing reaction and internal fluid (or surface pressure)
+    const auto hits = coupling_->advance(loads);       // 5. Newton-Euler over [t^n, t^n+1] (CVODE; events and their actions)
+    output_->record(loads, hits, body_->dynamics().mass());
+    if (failure_.empty()) failure_ = body_outside_domain(*body_, grid_);
   }
   void open_outputs(const std::filesystem::path& dir) override {
-    if (body_) body_->open_outputs(dir);
+    if (output_) output_->open(dir);
   }
   void write_series(long step, double time) override {
-    if (body_) body_->write_series(step, time);
+    if (output_) output_->write_series(step, time, *coupling_);
   }
-  std::string body_summary() const override { return body_ ? body_->summary() : ""; }
+  std::string body_summary() const override { return output_ ? output_->summary(*coupling_) : ""; }
   std::optional<BodyReference> body_reference() const override {
-    if (!body_) return std::nullopt;
+    if (!coupling_) return std::nullopt;
     BodyReference r;
-    const auto x = body_->body().dynamics().state().x;
+    const auto x = body_->dynamics().state().x;
     r.position = {x[0], x[1], x[2]};
-    for (std::size_t n : body_->field().cells) r.volume_cells += body_->field().volume[n];
-    if (const auto* e = body_->first_event()) {
+    for (std::size_t n : coupling_->field().cells) r.volume_cells += coupling_->field().volume[n];
+    if (const auto* e = output_->first_event()) {
       r.event = true;
       r.event_time = e->time;
-      r.event_level = body_->first_event_spec().level;
-      r.event_axis = body_->first_event_spec().axis;
+      r.event_level = output_->first_event_spec().level;
+      r.event_axis = output_->first_event_spec().axis;
     }
     return r;
   }
-  std::string failure() const override { return body_ ? body_->failure() : ""; }
+  std::string failure() const override { return failure_; }
 
   void fields(lbm::FlowField& out) override {
     const lbm::Block& b = solver_.block();
@@ -91,9 +124,9 @@ class TwoPhaseModel final : public Model {
           out.uz[k] = u[2 * cells + n];
           out.p[k] = p[n];
         }
-    if (body_) {
+    if (coupling_) {
       out.solid.assign(out.rho.size(), 0.0);
-      const auto& vol = body_->field().volume;
+      const auto& vol = coupling_->field().volume;
       for (int z = 0; z < b.nz; ++z)
         for (int y = 0; y < b.ny; ++y)
           for (int x = 0; x < b.nx; ++x) out.solid[out.index(x, y, z)] = vol[b.index(x, y, z)];
@@ -110,7 +143,7 @@ class TwoPhaseModel final : public Model {
   }
 
  private:
-  // Hydrostatic start (issue 3): with gravity along one axis, p = 0 at the face gravity points away
+  // Hydrostatic start: with gravity along one axis, p = 0 at the face gravity points away
   // from, and dp = g (rho_j + rho_{j+1}) / 2 per cell going down each column (trapezoidal rule);
   // p* = p / (rho c_s^2). Columns are independent, so it is exact for layered water and air.
   static void hydrostatic_pressure(const CaseSpec& c, const Conversion& v, const std::vector<double>& phi,
@@ -132,7 +165,7 @@ class TwoPhaseModel final : public Model {
           q[axis] = first + step * s;  // from the top face down, along gravity
           q[u0] = i;
           q[u1] = j;
-          const std::size_t k = (std::size_t(q[2]) * n[1] + std::size_t(q[1])) * n[0] + std::size_t(q[0]);
+          const std::size_t k = lbm::linear_index(q[0], q[1], q[2], n[0], n[1]);
           const double r = rho(k);
           p += std::abs(g) * (s == 0 ? 0.5 * r : 0.5 * (r + prev_rho));  // half a cell below the top face
           prev_rho = r;
@@ -174,7 +207,12 @@ class TwoPhaseModel final : public Model {
   }
 
   Solver solver_;
-  std::unique_ptr<BodyCoupling<Solver>> body_;
+  SolverAccess<Solver> fluid_;
+  std::unique_ptr<body::ImmersedBody> body_;
+  body::Grid grid_;
+  std::unique_ptr<body::Coupling> coupling_;
+  std::unique_ptr<BodyOutput> output_;
+  std::string failure_;
   bool one_fluid_ = false;
 };
 

@@ -17,7 +17,7 @@ static bool walls_meet(const CaseSpec& c, const Units& u) { return lbm::walls_me
 // extent and Re = peak_speed L / nu of the (heavy) fluid, in cells: whether a no-slip surface is
 // resolved ([body] wall).
 static double body_boundary_layer_cells(const CaseSpec& c) {
-  const auto bb = c.body->shape->bounds();
+  const auto bb = c.body->kinematics->bounds();
   const double L = (bb.hi - bb.lo).maxCoeff();
   const double nu = c.two_phase ? c.two_phase->heavy_viscosity : c.kinematic_viscosity;
   const double re = c.peak_speed * L / nu;
@@ -105,7 +105,7 @@ Conversion derive_conversion(const CaseSpec& c) {
                                 c.body->velocity[2] * c.body->velocity[2]);
     if (sp > c.peak_speed * (1 + 1e-12))
       v.warnings.push_back(fmt::format("the body starts at {:.6g} m/s, faster than [time] peak_speed = {} m/s", sp, c.peak_speed));
-    const auto bb = c.body->shape->bounds();
+    const auto bb = c.body->kinematics->bounds();
     if ((bb.hi - bb.lo).minCoeff() < 4 * c.dx)
       v.warnings.push_back(fmt::format("the body is {:.2f} cells thick: direct forcing needs several cells across a body",
                                        (bb.hi - bb.lo).minCoeff() / c.dx));
@@ -164,11 +164,11 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   }
   if (c.body) {
     const BodySpec& b = *c.body;
-    const body::MassProperties mp = b.shape->mass_properties();
-    const auto bb = b.shape->bounds();
+    const body::MassProperties mp = b.kinematics->mass_properties();
+    const auto bb = b.kinematics->bounds();
     const double size = (bb.hi - bb.lo).maxCoeff();
     s += fmt::format("body        {}, density {:g} kg/m^3 -> mass {:.6g} kg, volume {:.6g} m^3, {:.1f} cells across\n",
-                     b.shape->describe(), b.density, b.density * mp.volume, mp.volume, size / u.dx);
+                     b.kinematics->describe(), b.density, b.density * mp.volume, mp.volume, size / u.dx);
     s += fmt::format("            at ({:.6g}, {:.6g}, {:.6g}) m, velocity ({:.6g}, {:.6g}, {:.6g}) m/s, contact angle {:g} degrees\n",
                      b.position[0], b.position[1], b.position[2], b.velocity[0], b.velocity[1], b.velocity[2], b.contact_angle);
     s += fmt::format("            translation [{}, {}, {}], rotation [{}, {}, {}], {} event(s)\n", b.translation[0],

@@ -1,25 +1,15 @@
 #pragma once
-// The one place where SI meets lattice units (STYLE 5). Lattice: dx = dt = 1, c_s^2 = 1/3,
-// reference density 1.
+// A case's unit conversion: the Units of lbm/units.hpp (the one place where SI meets lattice units,
+// STYLE 5) and the lattice numbers derived from the case file.
 #include <string>
 #include <vector>
 
 #include "case_spec.hpp"
+#include "lbm/units.hpp"
 
 namespace leap::drivers {
 
-struct Units {
-  double dx = 1, dt = 1, rho0 = 1;  // m, s, kg/m^3 per lattice unit
-
-  double velocity_to_lattice(double v) const { return v * dt / dx; }
-  double velocity_to_si(double u) const { return u * dx / dt; }
-  double viscosity_to_lattice(double nu) const { return nu * dt / (dx * dx); }
-  double acceleration_to_lattice(double a) const { return a * dt * dt / dx; }
-  double density_to_si(double rho) const { return rho * rho0; }
-  double pressure_to_si(double p_lat) const { return p_lat * rho0 * dx * dx / (dt * dt); }
-  double mass_to_si(double m_lat) const { return m_lat * rho0 * dx * dx * dx; }
-  double energy_to_si(double e_lat) const { return e_lat * rho0 * dx * dx * dx * dx * dx / (dt * dt); }
-};
+using lbm::Units;  // lbm/units.hpp
 
 struct Conversion {
   Units units;

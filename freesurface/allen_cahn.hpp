@@ -68,7 +68,7 @@ class AllenCahn {
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t n = b.index(x, y, z);
-          const double ph = phi_interior[(std::size_t(z) * b.ny + y) * b.nx + x];
+          const double ph = phi_interior[b.interior_index(x, y, z)];
           phi_[n] = ph;
           for (int i = 0; i < D::Q; ++i) h_.at(i, n) = T(ph * D::w[i]);
         }

@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "lbm/block.hpp"
+
 namespace leap::freesurface {
 
 struct PoissonResult {
@@ -65,7 +67,7 @@ inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::
     for (int z = 0; z < n[2]; ++z)
       for (int yy = 0; yy < n[1]; ++yy)
         for (int xx = 0; xx < n[0]; ++xx) {
-          const std::size_t k = (std::size_t(z) * n[1] + yy) * n[0] + xx;
+          const std::size_t k = lbm::linear_index(xx, yy, z, n[0], n[1]);
           const int q[3] = {xx, yy, z};
           double s = 0;
           for (int a = 0; a < 3; ++a)

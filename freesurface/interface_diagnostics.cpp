@@ -11,7 +11,7 @@ InterfaceDiagnostics diagnose_interface(int nx, int ny, int nz, const lbm::Faces
                                         const std::vector<double>& uz) {
   InterfaceDiagnostics d;
   const int n[3] = {nx, ny, nz};
-  auto idx = [&](int x, int y, int z) { return (std::size_t(z) * std::size_t(ny) + std::size_t(y)) * std::size_t(nx) + std::size_t(x); };
+  auto idx = [&](int x, int y, int z) { return lbm::linear_index(x, y, z, nx, ny); };
   double sw[7] = {}, sa[7] = {};  // volume, centroid sums, velocity sums
   for (int z = 0; z < nz; ++z)
     for (int y = 0; y < ny; ++y)

@@ -177,7 +177,7 @@ class TwoPhase {
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
-          const std::size_t k = (std::size_t(z) * b.ny + y) * b.nx + x, n = b.index(x, y, z);
+          const std::size_t k = b.interior_index(x, y, z), n = b.index(x, y, z);
           const double v[3] = {ux[k], uy[k], uz[k]};
           const double usq = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
           for (int a = 0; a < 3; ++a) u_[a * cells + n] = v[a];
@@ -190,7 +190,16 @@ class TwoPhase {
   }
 
   void step() {
+    phase_field_step();
+    hydrodynamics_step();
+  }
+  // Stage 2 of DESIGN 5: h collide-stream with u^n -> phi^{n+1} (ghosts filled).
+  void phase_field_step() {
     if (params_.transport_phase) phase_.step(u_);
+  }
+  // Stage 3: rho, mu_phi, grad(phi) from phi^{n+1}; forces (with the body forcing); g collide-stream;
+  // u^{n+1} for the next phase-field step.
+  void hydrodynamics_step() {
     switch (params_.les) {
       case lbm::LesModel::none: hydrodynamics<lbm::LesModel::none>(); break;
       case lbm::LesModel::vreman: hydrodynamics<lbm::LesModel::vreman>(); break;
@@ -283,7 +292,7 @@ class TwoPhase {
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
-          const std::size_t k = (std::size_t(z) * b.ny + y) * b.nx + x;
+          const std::size_t k = b.interior_index(x, y, z);
           const lbm::InterfaceCell c = iface(b.index(x, y, z));
           for (int a = 0; a < 3; ++a) F[std::size_t(a)][k] = c.force[a];
         }

@@ -8,6 +8,12 @@
 
 namespace leap::lbm {
 
+// The x-fastest index of cell (x, y, z) in an nx x ny x nz array without ghost layer (the layout of
+// FlowField and of the interior fields that initialise the solvers).
+inline std::size_t linear_index(int x, int y, int z, int nx, int ny) {
+  return (std::size_t(z) * std::size_t(ny) + std::size_t(y)) * std::size_t(nx) + std::size_t(x);
+}
+
 struct Block {
   int nx = 1, ny = 1, nz = 1;  // interior cells
 
@@ -18,6 +24,13 @@ struct Block {
   // x, y, z may be -1 or n (ghost layer).
   std::size_t index(int x, int y, int z) const {
     return std::size_t((z + 1) * sxy() + (y + 1) * sx() + (x + 1));
+  }
+  // The index of interior cell (x, y, z) in an interior-only array (linear_index).
+  std::size_t interior_index(int x, int y, int z) const { return linear_index(x, y, z, nx, ny); }
+  // x, y, z of padded index n (-1 or n in the ghost layer): the inverse of index().
+  std::array<long, 3> coordinates(std::size_t n) const {
+    const long s1 = long(sx()), s2 = long(sxy());
+    return {long(n) % s1 - 1, (long(n) % s2) / s1 - 1, long(n) / s2 - 1};
   }
   std::ptrdiff_t offset(const Vel& c) const { return c[0] + c[1] * sx() + c[2] * sxy(); }
   std::array<int, 3> extent() const { return {nx, ny, nz}; }

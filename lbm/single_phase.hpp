@@ -39,9 +39,7 @@ struct FlowField {
   std::vector<double> rho, ux, uy, uz, p, phi;
   std::vector<double> solid;  // immersed-body volume fraction per cell (empty without a body)
   void resize(int x, int y, int z);
-  std::size_t index(int x, int y, int z) const {
-    return (std::size_t(z) * std::size_t(ny) + std::size_t(y)) * std::size_t(nx) + std::size_t(x);
-  }
+  std::size_t index(int x, int y, int z) const { return linear_index(x, y, z, nx, ny); }
 };
 
 class SinglePhase {

@@ -5,8 +5,10 @@ add_executable(leap_tests
   test_capillary_pressure.cpp
   test_case_file.cpp
   test_collision.cpp
+  test_coupling.cpp
   test_descriptors.cpp
   test_interface_diagnostics.cpp
+  test_kinematics.cpp
   test_les.cpp
   test_mesh.cpp
   test_rigid_body.cpp

@@ -17,7 +17,7 @@ std::vector<double> drop(const lbm::Block& b, double cx, double cy, double cz, d
     for (int y = 0; y < b.ny; ++y)
       for (int x = 0; x < b.nx; ++x) {
         const double r = std::sqrt(std::pow(x + 0.5 - cx, 2) + std::pow(y + 0.5 - cy, 2) + std::pow(z + 0.5 - cz, 2));
-        phi[(std::size_t(z) * b.ny + y) * b.nx + x] = 0.5 + 0.5 * std::tanh(2 * (R - r) / W);
+        phi[b.interior_index(x, y, z)] = 0.5 + 0.5 * std::tanh(2 * (R - r) / W);
       }
   return phi;
 }
@@ -84,7 +84,7 @@ TEST(AllenCahn, DropReturnsAfterOneLapOfAPeriodicBox) {
   for (int z = 0; z < b.nz; ++z)
     for (int y = 0; y < b.ny; ++y)
       for (int x = 0; x < b.nx; ++x) {
-        const double p = pf.phi()[b.index(x, y, z)], q = phi0[(std::size_t(z) * b.ny + y) * b.nx + x];
+        const double p = pf.phi()[b.index(x, y, z)], q = phi0[b.interior_index(x, y, z)];
         err2 += (p - q) * (p - q);
         norm2 += q * q;
         mx += p * (x + 0.5);

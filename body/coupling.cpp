@@ -1,0 +1,324 @@
+#include "coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace leap::body {
+
+namespace {
+
+// One cell of the map: B, V, u_s and, within 2 cells of the surface, its SolidSurfaceCell with the
+// probe's trilinear stencil (lbm/solid.hpp). psi: the cell centre's signed distance
+// in cells.
+void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, double psi, lbm::SolidField& field) {
+  const lbm::Block& b = g.block;
+  const std::size_t N = b.padded_cells();
+  const double dx = g.units.dx, to_lattice = g.units.velocity_scale();
+  const double V = solid_fraction(psi, 1.0);
+  if (V <= 0) return;
+  const Vec3 c = g.cell_centre(x, y, z);
+  const std::size_t k = b.index(x, y, z);
+  if (field.volume[k] == 0) field.cells.push_back(k);
+  field.volume[k] = std::max(field.volume[k], V);
+  if (psi >= 0) return;
+  field.fraction[k] = 1;
+  const Vec3 us = body.velocity_at(c) * to_lattice;
+  for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
+  if (psi <= -2) return;
+  // Outward normal from the signed distance by central differences over a quarter cell.
+  const double h = 0.25 * dx;
+  Vec3 nrm;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 e = Vec3::Zero();
+    e[a] = h;
+    nrm[a] = body.signed_distance(c + e) - body.signed_distance(c - e);
+  }
+  if (nrm.norm() == 0) return;
+  nrm.normalize();
+  lbm::SolidSurfaceCell s;
+  s.cell = k;
+  s.distance = 2.0 - psi;
+  s.cos_theta = std::cos(body.contact_angle());
+  s.depth = -psi;
+  const Vec3 uw = body.velocity_at(c - psi * dx * nrm) * to_lattice;
+  s.wall_velocity = {uw[0], uw[1], uw[2]};
+  s.normal = {nrm[0], nrm[1], nrm[2]};
+  // Probe in cell coordinates (cell centres at integers), trilinear stencil clamped to the padded block.
+  const Vec3 q = (c + s.distance * dx * nrm - g.origin) / dx - Vec3::Constant(0.5);
+  const int n[3] = {b.nx, b.ny, b.nz};
+  int i0[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double fl = std::floor(q[a]);
+    i0[a] = int(fl);
+    f[a] = q[a] - fl;
+    if (i0[a] < -1) i0[a] = -1, f[a] = 0;
+    if (i0[a] > n[a] - 1) i0[a] = n[a] - 1, f[a] = 1;  // (n - 1, n): the ghost layer at most
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    const int dx_ = corner & 1, dy_ = (corner >> 1) & 1, dz_ = (corner >> 2) & 1;
+    s.source[std::size_t(corner)] = b.index(i0[0] + dx_, i0[1] + dy_, i0[2] + dz_);
+    s.weight[std::size_t(corner)] = (dx_ ? f[0] : 1 - f[0]) * (dy_ ? f[1] : 1 - f[1]) * (dz_ ? f[2] : 1 - f[2]);
+  }
+  field.surface.push_back(s);
+}
+
+}  // namespace
+
+void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
+  const lbm::Block& b = g.block;
+  const std::size_t N = b.padded_cells();
+  if (field.fraction.size() != N) field.resize(N);
+  const Aabb w = body.world_bounds();
+  const double dx = g.units.dx;
+  const int n[3] = {b.nx, b.ny, b.nz};
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {  // the box plus 3 cells (the surface band reaches 2 cells in)
+    lo[a] = std::max(0, int(std::floor((w.lo[a] - g.origin[a]) / dx - 0.5)) - 3);
+    hi[a] = std::min(n[a] - 1, int(std::ceil((w.hi[a] - g.origin[a]) / dx - 0.5)) + 3);
+  }
+  const std::size_t first_surface = field.surface.size();
+  // Bricks of 4^3 cells: the signed distance is a distance (1-Lipschitz), so a brick whose centre
+  // lies more than its half-diagonal plus a cell outside the body holds no covered cell (V > 0
+  // needs psi < 1/2), and one that far inside the surface band (psi <= -2) holds only cells with
+  // B = V = 1; only the bricks in between are queried cell by cell.
+  constexpr int kBrick = 4;
+  const double to_lattice = g.units.velocity_scale();
+  for (int z0 = lo[2]; z0 <= hi[2]; z0 += kBrick)
+    for (int y0 = lo[1]; y0 <= hi[1]; y0 += kBrick)
+      for (int x0 = lo[0]; x0 <= hi[0]; x0 += kBrick) {
+        const int x1 = std::min(x0 + kBrick - 1, hi[0]), y1 = std::min(y0 + kBrick - 1, hi[1]), z1 = std::min(z0 + kBrick - 1, hi[2]);
+        const Vec3 centre = g.origin + dx * Vec3(0.5 * (x0 + x1) + 0.5, 0.5 * (y0 + y1) + 0.5, 0.5 * (z0 + z1) + 0.5);
+        const double reach = 0.5 * std::sqrt(double((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0))) + 1.0;
+        const double psi_c = body.signed_distance(centre) / dx;  // cells
+        if (psi_c - reach >= 0.5) continue;
+        const bool interior = psi_c + reach <= -2;
+        for (int z = z0; z <= z1; ++z)
+          for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+              if (!interior) {
+                map_cell(body, g, x, y, z, body.signed_distance(g.cell_centre(x, y, z)) / dx, field);
+                continue;
+              }
+              const std::size_t k = b.index(x, y, z);
+              if (field.volume[k] == 0) field.cells.push_back(k);
+              field.volume[k] = std::max(field.volume[k], 1.0);
+              field.fraction[k] = 1;
+              const Vec3 us = body.velocity_at(g.cell_centre(x, y, z)) * to_lattice;
+              for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
+            }
+      }
+  std::sort(field.cells.begin(), field.cells.end());
+  std::sort(field.surface.begin() + std::ptrdiff_t(first_surface), field.surface.end(),
+            [](const lbm::SolidSurfaceCell& p, const lbm::SolidSurfaceCell& q) { return p.cell < q.cell; });
+}
+
+std::array<double, 3> probe_velocity(const lbm::SolidSurfaceCell& s, const std::vector<double>& u, std::size_t cells) {
+  std::array<double, 3> up{0, 0, 0};
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 8; ++i) up[std::size_t(a)] += s.weight[std::size_t(i)] * u[a * cells + s.source[std::size_t(i)]];
+  return up;
+}
+
+std::array<double, 3> ghost_target(const lbm::SolidSurfaceCell& s, const std::array<double, 3>& up, bool free_slip) {
+  std::array<double, 3> ug{0, 0, 0};
+  double upn = 0, uwn = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double uw = s.wall_velocity[std::size_t(a)];
+    upn += up[std::size_t(a)] * s.normal[std::size_t(a)];
+    uwn += uw * s.normal[std::size_t(a)];
+    ug[std::size_t(a)] = uw - (up[std::size_t(a)] - uw) * 0.5 * s.depth;
+  }
+  if (free_slip) {  // the normal part extrapolated as above, the tangential part the probe's
+    const double un = uwn - (upn - uwn) * 0.5 * s.depth;
+    for (int a = 0; a < 3; ++a) {
+      const double na = s.normal[std::size_t(a)];
+      ug[std::size_t(a)] = up[std::size_t(a)] - upn * na + un * na;
+    }
+  }
+  return ug;
+}
+
+namespace {
+// The padded index n, or for a cell of the ghost layer the interior cell next to it (its mirror or
+// copy at a free-slip or outflow face; p* is kept on interior cells only).
+std::size_t interior(const lbm::Block& b, std::size_t n) {
+  const std::array<long, 3> i = b.coordinates(n);
+  return b.index(int(std::clamp(i[0], 0L, long(b.nx) - 1)), int(std::clamp(i[1], 0L, long(b.ny) - 1)),
+                 int(std::clamp(i[2], 0L, long(b.nz) - 1)));
+}
+}  // namespace
+
+ProbePressure probe_pressure(const lbm::SolidSurfaceCell& s, const FluidAccess& fluid, const lbm::Block& b,
+                             const std::array<double, 3>& g_lat) {
+  ProbePressure r;
+  for (int a = 0; a < 3; ++a) r.gn += g_lat[std::size_t(a)] * s.normal[std::size_t(a)];
+  for (int i = 0; i < 8; ++i) {
+    const std::size_t k = interior(b, s.source[std::size_t(i)]);
+    const double rk = fluid.density(k);
+    r.P += s.weight[std::size_t(i)] * fluid.pstar(k) * rk;
+    r.rho += s.weight[std::size_t(i)] * rk;
+  }
+  return r;
+}
+
+Coupling::Coupling(ImmersedBody& body, const Grid& grid, const CouplingOptions& options, FluidAccess& fluid)
+    : body_(body), grid_(grid), options_(options) {
+  for (int a = 0; a < 3; ++a)
+    if (options_.mirror[std::size_t(a)]) mirror_factor_ *= 2;
+  field_.resize(grid_.block.padded_cells());
+  field_.sets_pressure = options_.sets_pressure;
+  body_.update();
+  map(fluid);
+  fluid.set_solid(&field_);
+}
+
+void Coupling::map(FluidAccess& fluid) {
+  field_.clear();
+  map_body(body_, grid_, field_);
+  fluid.set_solid_surface(field_.surface);
+}
+
+void Coupling::place(FluidAccess& fluid) {
+  body_.update();
+  map(fluid);
+  ghost_targets(fluid);
+  if (!have_previous_) {
+    previous_ = inside_fluid(fluid);
+    have_previous_ = true;
+  }
+}
+
+// In one-fluid cases the ghost cells' pressure too (lbm/solid.hpp): P = p* rho from the same probe
+// (p* of the interior cell next to a probe cell in the ghost layer), minus L rho g . n / c_s^2, as
+// p* = P / rho of the ghost cell. The body's acceleration is left out of that gradient: with it (from
+// the body's last two velocities) the free sphere of the FreeSphere test lost 2.6% of the system
+// momentum in 200 steps (the test allows 2%). The deeper solid cells: P of the least-squares plane
+// through the ghost cells' P, so that a cell that the moving surface turns into a ghost cell does not
+// bring a pressure of its own.
+void Coupling::ghost_targets(FluidAccess& fluid) {
+  const std::size_t N = grid_.block.padded_cells();
+  const auto& u = fluid.velocity();
+  const bool pin = field_.sets_pressure;
+  if (pin) fluid.prepare_read();
+  const double inv_cs2 = 3.0;
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+  for (const lbm::SolidSurfaceCell& s : field_.surface) {
+    const std::array<double, 3> ug = ghost_target(s, probe_velocity(s, u, N), options_.free_slip);
+    for (int a = 0; a < 3; ++a) field_.velocity[a * N + s.cell] = ug[std::size_t(a)];
+    if (!pin) continue;
+    const ProbePressure pp = probe_pressure(s, fluid, grid_.block, options_.gravity_lattice);
+    const double P = pp.P - s.distance * pp.gn * inv_cs2 * pp.rho;  // the hydrostatic gradient of the fluid at the probe
+    field_.pressure[s.cell] = P / fluid.density(s.cell);
+    field_.pressure_weight[s.cell] = 1;
+    const Vec3 r = lattice_arm(s.cell);
+    const Eigen::Vector4d e(1.0, r[0], r[1], r[2]);
+    A += e * e.transpose();
+    rhs += P * e;
+  }
+  if (!pin || field_.surface.empty()) return;
+  const Eigen::Vector4d c = A.ldlt().solve(rhs);
+  for (std::size_t n : field_.cells) {
+    if (field_.fraction[n] == 0 || field_.pressure_weight[n] != 0) continue;
+    const Vec3 r = lattice_arm(n);
+    field_.pressure[n] = (c[0] + c[1] * r[0] + c[2] * r[1] + c[3] * r[2]) / fluid.density(n);
+    field_.pressure_weight[n] = 1;
+  }
+}
+
+Vec3 Coupling::lattice_arm(std::size_t n) const {
+  const auto [x, y, z] = grid_.block.coordinates(n);
+  const Vec3 c = grid_.origin + grid_.units.dx * Vec3(x + 0.5, y + 0.5, z + 0.5);
+  return (c - body_.dynamics().state().x) / grid_.units.dx;
+}
+
+InsideFluid Coupling::inside_fluid(FluidAccess& fluid) const {
+  fluid.prepare_read();
+  InsideFluid r;
+  for (std::size_t n : field_.cells) {
+    const double rho = fluid.density(n), forced = field_.fraction[n] * rho, m = field_.volume[n] * rho;
+    const std::array<double, 3> j = fluid.population_momentum(n);
+    const Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n);
+    r.momentum += forced * un;
+    r.angular += forced * arm.cross(un);
+    r.weight_moment_arm += m * arm;
+    r.mass += m;
+  }
+  return r;
+}
+
+LatticeLoad Coupling::forcing_load(const InsideFluid& before, const InsideFluid& after) const {
+  const std::size_t N = grid_.block.padded_cells();
+  LatticeLoad L;
+  for (std::size_t n : field_.cells) {
+    const Vec3 f(field_.force[n], field_.force[N + n], field_.force[2 * N + n]);
+    L.force -= f;
+    L.torque -= lattice_arm(n).cross(f);
+  }
+  const auto& gl = options_.gravity_lattice;
+  const Vec3 g(gl[0], gl[1], gl[2]);
+  L.force += after.momentum - before.momentum - after.mass * g;
+  L.torque += after.angular - before.angular - after.weight_moment_arm.cross(g);
+  return L;
+}
+
+// -sum p n dA over the outermost surface cells, p = p* rho c_s^2 at the probe less the hydrostatic
+// head over the L - d cells to the surface; the torque about x_G with the arm to the surface point
+// below the cell. The area per cell a is the same for all outer cells, from the divergence theorem,
+// a sum (r . n) = 3 V over the surface (r from x_G; a symmetry plane through x_G adds nothing), V the
+// body's volume on the grid (sum of the volume fractions). One cell face per cell would take a shell
+// of one cell inside the surface for its area: 4 pi (R^2 - R + 1/3) against 4 pi R^2, 15% short for
+// a sphere of 12.7 cells.
+LatticeLoad Coupling::pressure_load(FluidAccess& fluid) const {
+  fluid.prepare_read();
+  double rn = 0, vol = 0;
+  for (std::size_t n : field_.cells) vol += field_.volume[n];
+  for (const lbm::SolidSurfaceCell& sc : field_.surface) {
+    if (sc.depth > 1.0) continue;
+    const Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
+    rn += (lattice_arm(sc.cell) + sc.depth * nrm).dot(nrm);
+  }
+  const double area = rn > 0 ? 3.0 * vol / rn : 1.0;
+  LatticeLoad L;
+  for (const lbm::SolidSurfaceCell& sc : field_.surface) {
+    if (sc.depth > 1.0) continue;
+    const ProbePressure pp = probe_pressure(sc, fluid, grid_.block, options_.gravity_lattice);
+    const double p = area * (pp.P / 3.0 - (sc.distance - sc.depth) * pp.gn * pp.rho);
+    const Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
+    L.force -= p * nrm;
+    L.torque -= (lattice_arm(sc.cell) + sc.depth * nrm).cross(p * nrm);
+  }
+  return L;
+}
+
+Loads Coupling::load(FluidAccess& fluid) {
+  LatticeLoad L;
+  if (options_.free_slip) {
+    L = pressure_load(fluid);
+  } else {
+    const InsideFluid after = inside_fluid(fluid);
+    L = forcing_load(previous_, after);
+    previous_ = after;
+  }
+  // Symmetry: a body whose centre lies on a free-slip face is one half of a symmetric body (one
+  // quarter on an edge of two such faces), but its mass and inertia are the whole body's. The load
+  // from the part on the grid is then mirrored: doubled per plane, with the components that the
+  // mirror image cancels (the force normal to the plane, the torque in it) set to zero.
+  Loads out;
+  out.force = grid_.units.force_to_si(L.force) * mirror_factor_;
+  out.torque = grid_.units.torque_to_si(L.torque) * mirror_factor_;
+  for (int a = 0; a < 3; ++a)
+    if (options_.mirror[std::size_t(a)]) {
+      out.force[a] = 0;
+      for (int o = 0; o < 3; ++o)
+        if (o != a) out.torque[o] = 0;
+    }
+  return out;
+}
+
+std::vector<EventHit> Coupling::advance(const Loads& loads) {
+  return body_.dynamics().advance(grid_.units.dt, [&](double, const RigidBodyState&) { return loads; });
+}
+
+}  // namespace leap::body

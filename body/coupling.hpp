@@ -1,0 +1,160 @@
+#pragma once
+// One immersed body coupled to the fluid (DESIGN 4 and 5), in lattice units on the padded block:
+//   placement (stage 1, before the fluid step): the body at t^n on the grid (map): the forcing
+//     weight B, the solid volume fraction V, the target velocity u_s, and the surface cells where the
+//     phase field takes the body's wetting value and whose targets come from ghost-cell
+//     extrapolation (ghost_targets);
+//   the hydrodynamic step forces the fluid towards u_s and stores rho a_b per cell (lbm/solid.hpp);
+//   load (stage 4): the hydrodynamic force and torque on the body from the step just taken;
+//   Newton-Euler (stage 5): CVODE advances the body over the step with the load held constant.
+// The fluid is read through FluidAccess, so every piece can be tested on a fluid with known fields.
+//
+// The load of a no-slip body, with the internal-fluid terms of Kempe & Froehlich (2012,
+// J. Comput. Phys. 231, 3663, eq. 18-19):
+//   F_h = -sum rho a_b + (M^{n+1} - M^n) / dt - (sum V rho) g,
+// the forcing's reaction, the rate of change of the momentum M = sum B rho j of the fluid inside the
+// body (j the first moment of the populations, what the next collision starts from), and minus the
+// weight of that fluid (gravity acts on it in the fluid step; the body's own weight is added by the
+// rigid-body equations), V = 1/2 - psi so that the buoyancy is that of the body's own volume, not of
+// its staircase; the torque about x_G likewise with r x. M^{n+1} is over this step's map and M^n over
+// the last step's, so that the difference also holds the momentum of the cells the moving body swept
+// (the surface term of the Reynolds transport theorem): the sum over steps telescopes, and body plus
+// outside fluid conserve momentum. (With both over the same map, a free sphere in a periodic box
+// gained 3 % momentum in 200 steps: measured.) The sums run in increasing cell order, so they do
+// not depend on the thread count.
+// With j (not the half-force velocity u = j + a / 2) in M, the momentum of the fluid outside the
+// body plus the body's is conserved exactly where the fluid density is uniform: streaming conserves
+// momentum, so sum over all cells of rho (j^{n+1} - j^n) = sum rho a_b, of which the inside takes
+// M^{n+1} - M^n. Measured with u in M instead: a sphere of density 1.14 launched through still water
+// lost 49 % of its speed in the first step. M takes the forcing's own weights (B, not V): a cell the
+// moving body newly covers receives the forcing rho (u_s - u) once, and M^{n+1} - M^n must count all
+// of it. Measured with V in M: a sphere entering water at 2.17 m/s was braked about four times too
+// hard.
+//
+// A free-slip body: the ghost cells take the body's velocity only for the normal component and their
+// probe's tangential velocity, so the fluid slides along the surface. Its load is the surface
+// pressure alone, F_h = -sum p n dA over the outermost layer of surface cells (0 < depth <= 1 cell,
+// each with the same area dA, set so that sum (r . n) dA = 3 V), p the pressure at the cell's probe
+// less the hydrostatic head from the probe to the surface: no friction, and no internal-fluid terms
+// (the buoyancy is in the pressure). Why not the forcing's reaction: with the slip targets the fluid
+// in the surface band moves with the outside flow, and the band's exchange with the rigid interior
+// came into the load; a sphere entering water at 2.17 m/s then slowed to 0.62 m/s within 6 ms
+// (measured, D = 12.7 cells).
+//
+// A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "immersed_body.hpp"
+#include "lbm/block.hpp"
+#include "lbm/solid.hpp"
+#include "lbm/units.hpp"
+
+namespace leap::body {
+
+// The grid in SI: cell (i, j, k) has its centre at origin + (i + 1/2, j + 1/2, k + 1/2) dx.
+struct Grid {
+  lbm::Block block;
+  Vec3 origin = Vec3::Zero();
+  lbm::Units units;
+  Vec3 cell_centre(int x, int y, int z) const { return origin + units.dx * Vec3(x + 0.5, y + 0.5, z + 0.5); }
+};
+
+// What the coupling reads from the fluid, lattice units, padded block.
+class FluidAccess {
+ public:
+  virtual ~FluidAccess() = default;
+  // u at the current time level, component a of padded cell n at [a * cells + n], ghost layer filled.
+  virtual const std::vector<double>& velocity() const = 0;
+  // Call once before a batch of the reads below.
+  virtual void prepare_read() = 0;
+  virtual double density(std::size_t n) const = 0;  // rho of padded cell n
+  virtual double pstar(std::size_t n) const = 0;    // p* = sum g, interior cells
+  virtual std::array<double, 3> population_momentum(std::size_t n) const = 0;  // j = sum c_i g_i
+  // The body's surface cells after each map: the phase field takes the wetting value there.
+  virtual void set_solid_surface(const std::vector<lbm::SolidSurfaceCell>& surface) = 0;
+  // The solid field the next steps force towards (its owner keeps it filled).
+  virtual void set_solid(lbm::SolidField* field) = 0;
+};
+
+// Adds the body to the solid field (B = max over bodies where they overlap), interior cells only;
+// the field's `cells` and `surface` lists come out in increasing cell order. Only cells within the
+// body's world bounding box (plus the surface band) are visited, and bricks of cells that the
+// signed distance at their centre puts wholly inside or outside are filled without a query per
+// cell; the result is the same as a query per cell and does not depend on the thread count.
+void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field);
+
+// The target of a ghost cell (lbm/solid.hpp), linear through the wall velocity u_w at the surface
+// and the fluid velocity u_p at the probe, u_g = u_w - (u_p - u_w) d / 2 (d the cell's depth below
+// the surface); free slip: that for the normal component, the probe's tangential velocity.
+std::array<double, 3> ghost_target(const lbm::SolidSurfaceCell& s, const std::array<double, 3>& u_probe, bool free_slip);
+// The fluid velocity at a surface cell's probe (trilinear).
+std::array<double, 3> probe_velocity(const lbm::SolidSurfaceCell& s, const std::vector<double>& u, std::size_t cells);
+
+// At a surface cell's probe (trilinear; p* of the interior cell next to a probe cell in the ghost
+// layer): g . n, P = p* rho (= p / c_s^2) and rho.
+struct ProbePressure {
+  double gn = 0, P = 0, rho = 0;
+};
+ProbePressure probe_pressure(const lbm::SolidSurfaceCell& s, const FluidAccess& fluid, const lbm::Block& b,
+                             const std::array<double, 3>& g_lat);
+
+// The fluid inside a body: M = sum B rho j, its angular momentum about x_G, sum V rho r and sum V rho.
+struct InsideFluid {
+  Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero(), weight_moment_arm = Vec3::Zero();
+  double mass = 0;
+};
+
+// The load in lattice units: force and torque about x_G.
+struct LatticeLoad {
+  Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
+};
+
+struct CouplingOptions {
+  bool free_slip = false;      // [body] wall = "free_slip"
+  bool sets_pressure = false;  // the ghost and solid cells' p* targets (lbm/solid.hpp: one-fluid cases)
+  std::array<double, 3> gravity_lattice{0, 0, 0};
+  // Per axis, whether the body's centre lies on a symmetry plane normal to it.
+  std::array<bool, 3> mirror{false, false, false};
+};
+
+class Coupling {
+ public:
+  // Maps the body once and hands the map to the fluid.
+  Coupling(ImmersedBody& body, const Grid& grid, const CouplingOptions& options, FluidAccess& fluid);
+
+  ImmersedBody& body() { return body_; }
+  const ImmersedBody& body() const { return body_; }
+  lbm::SolidField& field() { return field_; }
+  const lbm::SolidField& field() const { return field_; }
+  const Grid& grid() const { return grid_; }
+  double mirror_factor() const { return mirror_factor_; }
+
+  // Stage 1: the body at t^n: its shape (Kinematics::set_time), its map and the ghost cells'
+  // targets from the fluid at t^n; before the first step, also the fluid momentum inside it.
+  void place(FluidAccess& fluid);
+  // Stage 4: the load from the step just taken, SI (N, N m about x_G), with the mirror images.
+  Loads load(FluidAccess& fluid);
+  // Stage 5: the body over [t^n, t^n + dt] under the load; the events passed (their actions ran).
+  std::vector<EventHit> advance(const Loads& loads);
+
+  // Pieces of the stages, public for tests; lattice units.
+  void map(FluidAccess& fluid);
+  void ghost_targets(FluidAccess& fluid);
+  InsideFluid inside_fluid(FluidAccess& fluid) const;
+  LatticeLoad forcing_load(const InsideFluid& before, const InsideFluid& after) const;
+  LatticeLoad pressure_load(FluidAccess& fluid) const;
+  Vec3 lattice_arm(std::size_t n) const;  // r = x_cell - x_G in cells
+
+ private:
+  ImmersedBody& body_;
+  Grid grid_;
+  CouplingOptions options_;
+  lbm::SolidField field_;
+  InsideFluid previous_;  // M at the end of the last step, over that step's map
+  bool have_previous_ = false;
+  double mirror_factor_ = 1;
+};
+
+}  // namespace leap::body

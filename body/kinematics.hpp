@@ -1,0 +1,79 @@
+#pragma once
+// What a body is and how it moves (DESIGN 4): the extension point between the body's geometry and
+// everything that reads it. A Kinematics gives, in the body frame and at the time of its last
+// set_time(t):
+//   - the signed distance (negative inside), which may change every step (a mesh whose vertices
+//     move refits its bounding-volume tree: MeshShape::set_vertices);
+//   - the deformation part of the velocity of the body's material at any point (zero for a rigid
+//     body); the rigid part U + Omega x r comes from the Newton-Euler state (RigidMotion);
+//   - the mass properties at unit density and the rate of change of the inertia tensor, which the
+//     Newton-Euler step reads every step;
+//   - the rigid degrees of freedom it prescribes and the event actions it registers (constrain).
+// The body frame is the frame of the shape's own coordinates; the centre of mass x_G sits at the
+// reference centroid c0 (the centroid at the start), so a body-frame point s is at
+// x = x_G + R (s - c0) in the world (Placement). A deformation is expected to keep its centroid at c0
+// and to carry no net momentum (the swimmer's Procrustes step); the forcing, the ghost cells and the
+// load read the velocity through ImmersedBody::velocity_at whatever the deformation does.
+#include <memory>
+#include <string>
+
+#include "shapes.hpp"
+
+namespace leap::body {
+
+class RigidBody;
+
+// x_G, the orientation q (body to world) and the reference centroid c0 of the body frame.
+struct Placement {
+  Vec3 x = Vec3::Zero();
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Vec3 c0 = Vec3::Zero();
+  Vec3 to_body(const Vec3& world) const { return q.conjugate() * (world - x) + c0; }
+  Vec3 to_world(const Vec3& s) const { return x + q * (s - c0); }
+};
+
+// The rigid part of the material velocity: U + Omega x (p - x_G), world frame, m/s.
+struct RigidMotion {
+  Vec3 velocity = Vec3::Zero(), angular_velocity = Vec3::Zero(), centre = Vec3::Zero();
+  Vec3 at(const Vec3& p) const { return velocity + angular_velocity.cross(p - centre); }
+};
+
+class Kinematics {
+ public:
+  virtual ~Kinematics() = default;
+  // Brings the body to time t (s); called once per fluid step, before the body is mapped.
+  virtual void set_time(double t) = 0;
+  // Whether the shape changes in time (a rigid body skips the deformation terms).
+  virtual bool deforms() const = 0;
+  virtual double signed_distance(const Vec3& s) const = 0;  // m, body-frame point
+  // m/s in the body frame at body-frame point s; read only where deforms().
+  virtual Vec3 deformation_velocity(const Vec3& s) const = 0;
+  virtual MassProperties mass_properties() const = 0;  // unit density, body frame
+  virtual Mat3 inertia_rate() const = 0;               // dJ/dt at unit density, body frame (kg m^2/s per kg/m^3)
+  virtual Aabb bounds() const = 0;                     // body frame
+  virtual std::string describe() const = 0;
+  // Called once when the body is built, after the case file's degrees of freedom are set: a
+  // kinematics may prescribe rigid degrees of freedom (functions of time) and register event actions.
+  virtual void constrain(RigidBody& dynamics) { (void)dynamics; }
+};
+
+// A rigid body: a fixed Shape.
+class RigidKinematics : public Kinematics {
+ public:
+  explicit RigidKinematics(std::shared_ptr<const Shape> shape) : shape_(std::move(shape)), mass_(shape_->mass_properties()) {}
+  void set_time(double) override {}
+  bool deforms() const override { return false; }
+  double signed_distance(const Vec3& s) const override { return shape_->signed_distance(s); }
+  Vec3 deformation_velocity(const Vec3&) const override { return Vec3::Zero(); }
+  MassProperties mass_properties() const override { return mass_; }
+  Mat3 inertia_rate() const override { return Mat3::Zero(); }
+  Aabb bounds() const override { return shape_->bounds(); }
+  std::string describe() const override { return shape_->describe(); }
+  const Shape& shape() const { return *shape_; }
+
+ private:
+  std::shared_ptr<const Shape> shape_;
+  MassProperties mass_;
+};
+
+}  // namespace leap::body

@@ -1,8 +1,0 @@
-// Explicit instantiation of the D3Q19 float solvers (split per file for parallel builds).
-#include "single_phase_impl.hpp"
-
-namespace leap::lbm {
-std::unique_ptr<SinglePhase> make_single_phase_d3q19_float(const SinglePhaseConfig& c) {
-  return make_typed<D3Q19, float>(c);
-}
-}  // namespace leap::lbm

@@ -1,0 +1,183 @@
+// The body-fluid coupling of body/coupling.hpp in lattice units, on fluids with known fields (no
+// solver): the ghost-cell extrapolation is exact for a linear velocity profile, the map's bricks
+// give the cell-by-cell map, the fluid inside a body at rest weighs what Archimedes says, and the
+// free-slip pressure load of a hydrostatic fluid is the buoyancy rho V g.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "body/coupling.hpp"
+
+namespace lb = leap::body;
+using lb::Vec3;
+
+namespace {
+
+// A fluid of uniform density with the hydrostatic pressure of gravity g_lat, p = p0 + rho g . x (x in
+// cells), a uniform velocity and a uniform population momentum.
+class KnownFluid final : public lb::FluidAccess {
+ public:
+  KnownFluid(const leap::lbm::Block& b, double rho, double p0, const Vec3& g, const Vec3& u)
+      : b_(b), rho_(rho), p0_(p0), g_(g), u_(3 * b.padded_cells()) {
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t n = 0; n < b.padded_cells(); ++n) u_[a * b.padded_cells() + n] = u[a];
+    j_ = {u[0], u[1], u[2]};
+  }
+  const std::vector<double>& velocity() const override { return u_; }
+  void prepare_read() override {}
+  double density(std::size_t) const override { return rho_; }
+  double pstar(std::size_t n) const override {
+    const auto c = b_.coordinates(n);
+    const Vec3 x(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5);
+    return 3.0 * (p0_ + rho_ * g_.dot(x)) / rho_;  // p* = p / (rho c_s^2)
+  }
+  std::array<double, 3> population_momentum(std::size_t) const override { return j_; }
+  void set_solid_surface(const std::vector<leap::lbm::SolidSurfaceCell>&) override {}
+  void set_solid(leap::lbm::SolidField*) override {}
+
+ private:
+  leap::lbm::Block b_;
+  double rho_, p0_;
+  Vec3 g_;
+  std::vector<double> u_;
+  std::array<double, 3> j_;
+};
+
+// A body at rest on a 40^3 grid in lattice units (dx = dt = rho0 = 1, so SI = lattice).
+struct BodyAtRest {
+  lb::Grid grid;
+  std::unique_ptr<lb::ImmersedBody> body;
+  BodyAtRest(std::shared_ptr<const lb::Shape> shape, const Vec3& centre, const Eigen::Quaterniond& q = Eigen::Quaterniond::Identity(),
+        const Vec3& omega = Vec3::Zero()) {
+    grid.block = {40, 40, 40};
+    lb::RigidBodyState s;
+    s.x = centre;
+    s.q = q;
+    body = std::make_unique<lb::ImmersedBody>(std::make_shared<lb::RigidKinematics>(shape), 1.0, M_PI / 2, s, 0.0, Vec3::Zero());
+    for (int a = 0; a < 3; ++a) {
+      const double w = omega[a];
+      body->dynamics().set_translation(a, lb::Dof::fixed);
+      body->dynamics().set_rotation(a, lb::Dof::prescribed, [w](double) { return w; });
+    }
+  }
+};
+
+}  // namespace
+
+// The ghost target u_g = u_w - (u_p - u_w) d / 2 is the linear profile through the wall velocity at
+// the surface and the probe's velocity 2 cells out, evaluated d below the surface: exact for a
+// linear profile u(r) = u_w + s r (r the distance out along the normal).
+TEST(Coupling, GhostTargetIsTheLinearProfileThroughWallAndProbe) {
+  leap::lbm::SolidSurfaceCell c{};
+  c.depth = 0.7;
+  c.normal = {0.0, 1.0, 0.0};
+  c.wall_velocity = {0.01, 0.002, 0.0};
+  const double shear = 0.004;  // per cell, in the tangential x component
+  const std::array<double, 3> probe{0.01 + 2 * shear, 0.002, 0.0};
+  const auto no_slip = lb::ghost_target(c, probe, false);
+  EXPECT_NEAR(no_slip[0], 0.01 - 0.7 * shear, 1e-15);
+  EXPECT_NEAR(no_slip[1], 0.002, 1e-15);
+  // Free slip: the normal component as above, the tangential one the probe's.
+  const std::array<double, 3> probe2{0.03, 0.002 + 2 * 0.001, -0.004};
+  const auto slip = lb::ghost_target(c, probe2, true);
+  EXPECT_NEAR(slip[0], 0.03, 1e-15);
+  EXPECT_NEAR(slip[1], 0.002 - 0.7 * 0.001, 1e-15);
+  EXPECT_NEAR(slip[2], -0.004, 1e-15);
+}
+
+// The map visits bricks of cells and fills those wholly inside or outside without a distance query
+// per cell: the forcing weight, the volume fraction and the target velocity must be those of the
+// definitions (lbm/solid.hpp: B = 1 where psi < 0, V = 1/2 - psi clamped, u_s the rigid motion) in
+// every cell, here for a rotating, tilted ellipsoid.
+TEST(Coupling, BrickMapEqualsTheCellByCellDefinition) {
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
+  BodyAtRest s(std::make_shared<lb::Ellipsoid>(Vec3(11.0, 6.5, 4.2)), Vec3(19.3, 20.1, 20.7), q, Vec3(0.001, -0.002, 0.003));
+  s.body->update();
+  leap::lbm::SolidField f;
+  lb::map_body(*s.body, s.grid, f);
+  const std::size_t N = s.grid.block.padded_cells();
+  long covered = 0, surface = 0;
+  for (int z = 0; z < 40; ++z)
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) {
+        const Vec3 c = s.grid.cell_centre(x, y, z);
+        const double psi = s.body->signed_distance(c);
+        const std::size_t k = s.grid.block.index(x, y, z);
+        ASSERT_EQ(f.volume[k], lb::solid_fraction(psi, 1.0)) << x << " " << y << " " << z;
+        ASSERT_EQ(f.fraction[k], psi < 0 ? 1.0 : 0.0) << x << " " << y << " " << z;
+        if (psi < 0) {
+          const Vec3 u = s.body->velocity_at(c);
+          for (int a = 0; a < 3; ++a) ASSERT_EQ(f.velocity[a * N + k], u[a]);
+        }
+        covered += f.volume[k] > 0;
+        surface += psi < 0 && psi > -2;
+      }
+  EXPECT_EQ(long(f.cells.size()), covered);
+  EXPECT_EQ(long(f.surface.size()), surface);
+  for (std::size_t i = 1; i < f.surface.size(); ++i) EXPECT_LT(f.surface[i - 1].cell, f.surface[i].cell);
+}
+
+// A sphere of radius 8 cells at rest in a fluid at rest, with no forcing: the load of a no-slip body is
+// then minus the weight of the fluid inside it (the internal-fluid term), -rho V_grid g, and V_grid,
+// the sum of the volume fractions, is the sphere's 4/3 pi R^3 (Archimedes). Measured: +0.38% at
+// R = 8 cells (the linear fraction 1/2 - psi over a curved surface; +1.24% at R = 5 in the driver test
+// of test_body_coupling.cpp); 1% allowed.
+TEST(Coupling, FluidInsideABodyAtRestWeighsItsVolume) {
+  const double R = 8.0, rho = 1.0;
+  BodyAtRest s(std::make_shared<lb::Sphere>(R), Vec3(20.3, 19.8, 20.1));
+  const Vec3 g(0, -1e-5, 0);
+  lb::CouplingOptions o;
+  o.gravity_lattice = {g[0], g[1], g[2]};
+  KnownFluid fluid(s.grid.block, rho, 1.0 / 3.0, g, Vec3(0, 0, 0));
+  lb::Coupling c(*s.body, s.grid, o, fluid);
+  c.place(fluid);
+  const lb::InsideFluid in = c.inside_fluid(fluid);
+  const double V = 4.0 / 3.0 * M_PI * R * R * R;
+  if (getenv("LEAP_PRINT")) std::printf("inside volume %.6f against %.6f (%+.4f%%)\n", in.mass, V, 100 * (in.mass / V - 1));
+  EXPECT_NEAR(in.mass / (rho * V), 1.0, 0.01);
+  const lb::Loads L = c.load(fluid);
+  EXPECT_NEAR(L.force[1] / (-rho * V * g[1]), 1.0, 0.01);
+  EXPECT_NEAR(L.force[0], 0.0, 1e-12);
+  EXPECT_NEAR(L.force[2], 0.0, 1e-12);
+}
+
+// The inside momentum M = sum B rho j of a uniform flow is the number of forced cells times rho j.
+TEST(Coupling, InsideMomentumOfAUniformFlow) {
+  BodyAtRest s(std::make_shared<lb::Sphere>(7.0), Vec3(20.0, 20.0, 20.0));
+  const Vec3 j(0.01, -0.02, 0.005);
+  KnownFluid fluid(s.grid.block, 1.5, 0.5, Vec3::Zero(), j);
+  lb::Coupling c(*s.body, s.grid, {}, fluid);
+  const lb::InsideFluid in = c.inside_fluid(fluid);
+  double forced = 0;
+  for (std::size_t n : c.field().cells) forced += c.field().fraction[n];
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(in.momentum[a], 1.5 * forced * j[a], 1e-12) << a;
+  // About the centre, a uniform flow through a symmetric body carries no angular momentum.
+  EXPECT_LT(in.angular.norm(), 1e-10);
+}
+
+// The free-slip load is the surface pressure alone, -sum p n dA over the outer surface cells with
+// the common area of the divergence theorem; in a hydrostatic fluid that is the buoyancy, -rho V g
+// (Archimedes). Measured at R = 8 cells, p = 0 at the centre: +0.35%, sideways 0.8% of it. (The
+// normals' sum n dA over those cells is not zero, about 1.3% of the area here, so a uniform pressure
+// level p_c adds -p_c sum n dA: with p_c = 1e-4 in lattice units the buoyancy came out +3.7%;
+// docs/bodies.md, known limits.)
+TEST(Coupling, FreeSlipPressureLoadOfAHydrostaticFluidIsTheBuoyancy) {
+  const double R = 8.0, rho = 1.0;
+  BodyAtRest s(std::make_shared<lb::Sphere>(R), Vec3(20.3, 19.8, 20.1));
+  const Vec3 g(0, -1e-5, 0);
+  lb::CouplingOptions o;
+  o.free_slip = true;
+  o.gravity_lattice = {g[0], g[1], g[2]};
+  KnownFluid fluid(s.grid.block, rho, -rho * g.dot(Vec3(20.3, 19.8, 20.1)), g, Vec3::Zero());  // p = 0 at the centre
+  lb::Coupling c(*s.body, s.grid, o, fluid);
+  c.place(fluid);
+  const lb::Loads L = c.load(fluid);
+  const double buoyancy = -rho * 4.0 / 3.0 * M_PI * R * R * R * g[1];
+  if (getenv("LEAP_PRINT"))
+    std::printf("free-slip load (%.4e, %.4e, %.4e) against %.4e (%+.3f%%)\n", L.force[0], L.force[1], L.force[2], buoyancy,
+                100 * (L.force[1] / buoyancy - 1));
+  EXPECT_NEAR(L.force[1] / buoyancy, 1.0, 0.01);
+  EXPECT_LT(std::abs(L.force[0]), 0.01 * buoyancy);
+  EXPECT_LT(std::abs(L.force[2]), 0.01 * buoyancy);
+}
