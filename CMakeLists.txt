@@ -11,7 +11,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(LEAP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
-option(LEAP_WERROR "Treat compiler warnings as errors" ON)
+# Warnings are errors in development and CI builds (./make.sh test), not in a user's build: a newer
+# compiler's new warning, or a false one in a library header, must not stop a user.
+option(LEAP_WERROR "Treat compiler warnings as errors" OFF)
 option(LEAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")

@@ -3,8 +3,9 @@
 # configures into build/ (Release) and builds, then acts:
 #   ./make.sh build
 #   ./make.sh run [CASE_DIR] [leap run options]   (default case: validation/lid_driven_cavity)
-#   ./make.sh test                                 (ctest: unit tests + quick validations, then the
-#                                                   unit tests again under AddressSanitizer/UBSan)
+#   ./make.sh test                                 (ctest: unit tests + quick validations; then, with
+#                                                   warnings as errors, the native build and the unit
+#                                                   tests under AddressSanitizer/UBSan)
 #   ./make.sh validate [NAME ...]                  (full validations, writes validation/report/)
 #   ./make.sh bench [leap bench options]          (built with -march=native in build-native/)
 # Environment: LEAP_CMAKE_ARGS (extra cmake arguments, e.g. -DLEAP_NATIVE=ON), LEAP_JOBS.
@@ -50,9 +51,15 @@ case "$cmd" in
   test)
     build
     ctest --test-dir build --output-on-failure
-    echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/)"
+    # Development checks: warnings are errors here (never in a user's build), in the native variant
+    # (-march=native, with AVX-512 where the CPU has it) and in the sanitizer build.
+    echo "make.sh: the native build (-march=native, warnings as errors) in build-native/"
     # shellcheck disable=SC2086
-    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake --build build-native -j "${LEAP_JOBS:-$(nproc)}" --target leap
+    echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, warnings as errors)"
+    # shellcheck disable=SC2086
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-asan -j "${LEAP_JOBS:-$(nproc)}" --target leap_tests
     exec env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       build-asan/tests/leap_tests --gtest_brief=1 ;;

@@ -14,6 +14,31 @@ namespace leap::body {
 namespace {
 constexpr int kN = 13;  // x (3), q (4: w, x, y, z), P (3), L (3)
 
+// x = A^-1 b for a symmetric positive definite A of size n <= 3, by A = L D L^T (no pivoting: the
+// inertia block of the free axes is positive definite). Written out rather than Eigen's LDLT: on a
+// 1 x 1 block it is the same b / a, and Eigen's dynamic-size LDLT draws a false
+// -Wmaybe-uninitialized from GCC 12 in its AVX-512 code (-march=native).
+void solve_spd(int n, const double (&A)[3][3], const double (&b)[3], double (&x)[3]) {
+  double Lm[3][3] = {}, D[3] = {}, y[3];
+  for (int j = 0; j < n; ++j) {
+    D[j] = A[j][j];
+    for (int k = 0; k < j; ++k) D[j] -= Lm[j][k] * Lm[j][k] * D[k];
+    for (int i = j + 1; i < n; ++i) {
+      double s = A[i][j];
+      for (int k = 0; k < j; ++k) s -= Lm[i][k] * Lm[j][k] * D[k];
+      Lm[i][j] = s / D[j];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    y[i] = b[i];
+    for (int k = 0; k < i; ++k) y[i] -= Lm[i][k] * y[k];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    x[i] = y[i] / D[i];
+    for (int k = i + 1; k < n; ++k) x[i] -= Lm[k][i] * x[k];
+  }
+}
+
 void check(int flag, const char* what) {
   if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed: " + CVodeGetReturnFlagName(flag));
 }
@@ -154,15 +179,14 @@ Eigen::Vector3d RigidBody::omega_constrained(const Eigen::Matrix3d& R, const Eig
     else if (rot_[std::size_t(a)] == Dof::prescribed) w[a] = rot_fn_[std::size_t(a)](t);
   }
   if (nf == 0) return w;
-  Eigen::MatrixXd A(nf, nf);
-  Eigen::VectorXd b(nf);
+  double A[3][3], b[3], wf[3];
   for (int i = 0; i < nf; ++i) {
     b[i] = L[fr[i]];
     for (int c = 0; c < 3; ++c)
       if (rot_[std::size_t(c)] != Dof::free) b[i] -= J(fr[i], c) * w[c];
-    for (int j = 0; j < nf; ++j) A(i, j) = J(fr[i], fr[j]);
+    for (int j = 0; j < nf; ++j) A[i][j] = J(fr[i], fr[j]);
   }
-  const Eigen::VectorXd wf = A.ldlt().solve(b);
+  solve_spd(nf, A, b, wf);
   for (int i = 0; i < nf; ++i) w[fr[i]] = wf[i];
   return w;
 }

@@ -159,28 +159,19 @@ double two_phase_bytes(const std::string& lattice, const std::string& precision)
   return 2.0 * (15 + qg) * real + 21 * 8;
 }
 
-}  // namespace
-
-int run_bench(const BenchOptions& o) {
-  std::map<int, double> stream;
-  for (int t : o.threads) stream[t] = stream_triad_gbs(t);
-  if (!o.json) {
-    std::cout << fmt::format("leap bench: {} | compiled with {} | OpenMP max threads {}\n", cpu_model(), LEAP_ARCH_FLAGS,
-                             omp_get_num_procs());
-    for (auto [t, g] : stream) std::cout << fmt::format("STREAM triad, {} thread(s): {:.1f} GB/s\n", t, g);
-    std::cout << fmt::format("{:>12} {:>11} {:>6} {:>7} {:>15} {:>7} {:>9} {:>8} {:>10} {:>8} {:>7}\n", "model", "lattice", "real",
-                             "size", "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
-  }
-  std::vector<std::string> rows;
-  // One result row: a JSON object (--json) or a table line.
-  auto emit = [&](const std::string& model, const std::string& lat, const std::string& prec, const std::string& col, int size,
-                  int t, long steps, double el, double bpc) {
+// The result rows: JSON objects (--json) or table lines.
+struct Rows {
+  const BenchOptions& o;
+  std::map<int, double>& stream;
+  std::vector<std::string> json;
+  void emit(const std::string& model, const std::string& lat, const std::string& prec, const std::string& col, int size, int t,
+            long steps, double el, double bpc) {
     const double cells = double(size) * size * size;
     const double mlups = cells * double(steps) / el / 1e6;
     const double gbs = mlups * 1e6 * bpc / 1e9;
     const double frac = gbs / stream[t];
     if (o.json) {
-      rows.push_back(fmt::format(
+      json.push_back(fmt::format(
           "{{\"model\": \"{}\", \"lattice\": \"{}\", \"precision\": \"{}\", \"collision\": \"{}\", \"threads\": {}, "
           "\"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, \"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, "
           "\"stream_fraction\": {:.4f}, \"steps\": {}, \"compiled\": \"{}\"}}",
@@ -190,10 +181,16 @@ int run_bench(const BenchOptions& o) {
                                prec, size, col, t, mlups, long(bpc), gbs, 100 * frac, steps)
                 << std::flush;
     }
-  };
-  const bool single = std::find(o.models.begin(), o.models.end(), "single-phase") != o.models.end();
-  const bool coupled = std::find(o.models.begin(), o.models.end(), "two-phase") != o.models.end();
-  for (int size : single ? o.sizes : std::vector<int>{})
+  }
+};
+
+bool wants(const BenchOptions& o, const std::string& model) {
+  return std::find(o.models.begin(), o.models.end(), model) != o.models.end();
+}
+
+// The fused collide-stream kernel of the single-phase solver.
+void bench_single_phase(const BenchOptions& o, Rows& rows) {
+  for (int size : o.sizes)
     for (const auto& lat : o.lattices)
       for (const auto& prec : o.precisions)
         for (const auto& col : o.collisions) {
@@ -212,10 +209,14 @@ int run_bench(const BenchOptions& o) {
           for (int t : o.threads) {
             omp_set_num_threads(t);
             const auto [steps, el] = time_steps([&] { solver->step(); }, o.min_time);
-            emit("single-phase", lat, prec, col, size, t, steps, el, double(solver->bytes_per_cell_update()));
+            rows.emit("single-phase", lat, prec, col, size, t, steps, el, double(solver->bytes_per_cell_update()));
           }
         }
-  for (int size : coupled ? o.sizes : std::vector<int>{})
+}
+
+// The coupled water/air step (phase field and hydrodynamics), with and without LES.
+void bench_two_phase(const BenchOptions& o, Rows& rows) {
+  for (int size : o.sizes)
     for (const auto& lat : o.lattices)
       for (const auto& prec : o.precisions)
         for (const std::string les : {"vreman", "none"}) {  // the full step, then its cost without LES
@@ -223,14 +224,16 @@ int run_bench(const BenchOptions& o) {
           for (int t : o.threads) {
             omp_set_num_threads(t);
             const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
-            emit("two-phase", "D3Q15+" + lat, prec, les == "none" ? "cm" : "cm+vreman", size, t, steps, el,
+            rows.emit("two-phase", "D3Q15+" + lat, prec, les == "none" ? "cm" : "cm+vreman", size, t, steps, el,
                  two_phase_bytes(lat, prec));
           }
         }
-  // The body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
-  // the load, CVODE) per step, as a fraction of the same case's fluid step without the body.
-  const bool body = std::find(o.models.begin(), o.models.end(), "body") != o.models.end();
-  for (const auto& lat : body ? std::vector<std::string>{"D3Q27"} : std::vector<std::string>{})
+}
+
+// The body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
+// the load, CVODE) per step, as a fraction of the same case's fluid step without the body.
+void bench_body(const BenchOptions& o, Rows& rows) {
+  for (const auto& lat : std::vector<std::string>{"D3Q27"})
     for (const auto& prec : o.precisions) {
       auto fluid = sphere_entry_case(lat, prec, false);
       auto coupled_model = sphere_entry_case(lat, prec, true);
@@ -260,7 +263,7 @@ int run_bench(const BenchOptions& o) {
         const double t0 = median(t0s), t1 = median(t1s), cost = median(costs), cells = 60.0 * 300 * 60;
         const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
         if (o.json) {
-          rows.push_back(fmt::format(
+          rows.json.push_back(fmt::format(
               "{{\"model\": \"two-phase+body\", \"case\": \"sphere_entry\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", "
               "\"threads\": {}, \"cells\": {}, \"step_s_without_body\": {:.6f}, \"step_s_with_body\": {:.6f}, "
               "\"mlups_without_body\": {:.3f}, \"mlups_with_body\": {:.3f}, \"body_cost_fraction\": {:.4f}, "
@@ -279,9 +282,27 @@ int run_bench(const BenchOptions& o) {
         }
       }
     }
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& o) {
+  std::map<int, double> stream;
+  for (int t : o.threads) stream[t] = stream_triad_gbs(t);
+  if (!o.json) {
+    std::cout << fmt::format("leap bench: {} | compiled with {} | OpenMP max threads {}\n", cpu_model(), LEAP_ARCH_FLAGS,
+                             omp_get_num_procs());
+    for (auto [t, g] : stream) std::cout << fmt::format("STREAM triad, {} thread(s): {:.1f} GB/s\n", t, g);
+    std::cout << fmt::format("{:>12} {:>11} {:>6} {:>7} {:>15} {:>7} {:>9} {:>8} {:>10} {:>8} {:>7}\n", "model", "lattice", "real",
+                             "size", "collision", "threads", "MLUPS", "B/cell", "GB/s", "STREAM", "steps");
+  }
+  Rows rows{o, stream, {}};
+  if (wants(o, "single-phase")) bench_single_phase(o, rows);
+  if (wants(o, "two-phase")) bench_two_phase(o, rows);
+  if (wants(o, "body")) bench_body(o, rows);
   if (o.json) {
     std::cout << "[\n";
-    for (std::size_t i = 0; i < rows.size(); ++i) std::cout << "  " << rows[i] << (i + 1 < rows.size() ? ",\n" : "\n");
+    for (std::size_t i = 0; i < rows.json.size(); ++i) std::cout << "  " << rows.json[i] << (i + 1 < rows.json.size() ? ",\n" : "\n");
     std::cout << "]\n";
   }
   return 0;

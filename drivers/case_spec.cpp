@@ -116,8 +116,8 @@ ShapeSpec read_shape(Section& s) {
   return sh;
 }
 
-BodySpec read_body(Section& s, const CaseSpec& c) {
-  BodySpec b;
+// [body] shape and its keys: the Shape (a mesh read and checked) and its rigid kinematics.
+void read_body_shape(Section& s, const CaseSpec& c, BodySpec& b) {
   b.shape_name = s.choice("shape", {"sphere", "ellipsoid", "box", "cylinder", "mesh"}, "");
   if (b.shape_name.empty()) s.fail("shape", "missing: sphere, ellipsoid, box, cylinder or mesh");
   auto need3 = [&](const std::string& k, const char* unit) {
@@ -149,6 +149,10 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
       s.fail("file", e.what());
     }
   }
+}
+
+// [body] density, position and orientation.
+void read_body_placement(Section& s, const CaseSpec& c, BodySpec& b) {
   b.kinematics = std::make_shared<body::RigidKinematics>(b.shape);
   b.density = s.required_number("density", 0, kHuge, true, "kg/m^3");
   auto pos = s.vec3("position", "m");
@@ -171,6 +175,10 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
     }
     if (std::abs(std::sqrt(n2) - 1) > 1e-6) s.fail("orientation", fmt::format("the quaternion must have norm 1 (it has {:.9g})", std::sqrt(n2)));
   }
+}
+
+// [body] velocities, wetting, wall, and the degrees of freedom per world axis.
+void read_body_motion(Section& s, BodySpec& b) {
   b.velocity = s.vec3("velocity", "m/s").value_or(b.velocity);
   b.angular_velocity = s.vec3("angular_velocity", "rad/s").value_or(b.angular_velocity);
   b.contact_angle = s.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
@@ -189,6 +197,10 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
     if (b.rotation[a] == "fixed" && b.angular_velocity[a] != 0)
       s.fail("angular_velocity", fmt::format("rotation axis {} is fixed: its angular velocity must be 0", a));
   }
+}
+
+// [[body.events]]: root-function events on a coordinate of the centre of mass.
+void read_body_events(Section& s, const CaseSpec& c, BodySpec& b) {
   if (s.has("events")) {
     const toml::array* arr = s.node("events")->as_array();
     if (!arr) s.fail("events", "expected an array of { name, axis, level, direction } tables");
@@ -208,28 +220,21 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
       b.events.push_back(ev);
     }
   }
+}
+
+BodySpec read_body(Section& s, const CaseSpec& c) {
+  BodySpec b;
+  read_body_shape(s, c, b);
+  read_body_placement(s, c, b);
+  read_body_motion(s, b);
+  read_body_events(s, c, b);
   s.check_unused();
   return b;
 }
 
-}  // namespace
-
-CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
-  CaseSpec c;
-  c.dir = case_dir;
-  c.file = case_dir / "case.toml";
-  if (!std::filesystem::is_directory(case_dir))
-    throw CaseError(case_dir.string() + ": not a case directory (it does not exist)");
-  if (!std::filesystem::exists(c.file))
-    throw CaseError(c.file.string() + ": missing file (a case directory holds case.toml)");
-  CaseReader r(c.file.string(), overrides);
+// [domain]: the grid.
+void read_domain(CaseReader& r, CaseSpec& c) {
   const std::string file = c.file.string();
-
-  Section& cs = r.section("case");
-  c.name = cs.string("name").value_or(std::filesystem::absolute(case_dir).lexically_normal().filename().string());
-  if (c.name.empty()) c.name = "case";
-  c.description = cs.string("description").value_or("");
-
   Section& d = r.section("domain");
   if (!d.present()) throw CaseError(case_message(file, 0, "[domain]", "missing required section"));
   c.dx = d.required_number("dx", 0, kHuge, true, "m");
@@ -249,7 +254,11 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     }
   }
   c.origin = d.vec3("origin", "m").value_or(std::array<double, 3>{0, 0, 0});
+}
 
+// [fluid] (one fluid) or [fluids] with [interface] and [les] (water and air).
+void read_fluids(CaseReader& r, CaseSpec& c) {
+  const std::string file = c.file.string();
   Section& fl = r.section("fluid");
   Section& fls = r.section("fluids");
   if (fl.present() && fls.present())
@@ -283,7 +292,11 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     if (!nu && !mu) fl.fail("kinematic_viscosity", "missing: give kinematic_viscosity (m^2/s) or dynamic_viscosity (Pa s)");
     c.kinematic_viscosity = nu ? *nu : *mu / c.density;
   }
+}
 
+// [time]: the end time, the peak speed and the one key that fixes dt.
+void read_time(CaseReader& r, CaseSpec& c) {
+  const std::string file = c.file.string();
   Section& t = r.section("time");
   if (!t.present()) throw CaseError(case_message(file, 0, "[time]", "missing required section"));
   c.end_time = t.required_number("end_time", 0, kHuge, true, "s");
@@ -300,7 +313,10 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   if (dt) { c.dt_rule = TimeStepRule::dt; c.dt_value = *dt; }
   if (tau) { c.dt_rule = TimeStepRule::tau; c.dt_value = *tau; }
   if (ulat) { c.dt_rule = TimeStepRule::lattice_velocity; c.dt_value = *ulat; }
+}
 
+// [lattice]: velocity set, collision operator, precision.
+void read_lattice(CaseReader& r, CaseSpec& c) {
   Section& l = r.section("lattice");
   const std::string vs = l.choice("velocity_set", {"D3Q19", "D3Q27"}, "D3Q19");
   c.lattice = vs == "D3Q19" ? lbm::LatticeKind::d3q19 : lbm::LatticeKind::d3q27;
@@ -316,7 +332,11 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   if (c.two_phase && c.two_phase->phase_lattice == "D3Q27" &&
       (c.lattice != lbm::LatticeKind::d3q27 || c.precision != lbm::Precision::float64))
     r.section("interface").fail("lattice", "the D3Q27 phase field is built for velocity_set = \"D3Q27\" with precision = \"double\"");
+}
 
+// [forcing] and [boundary] (the six faces).
+void read_forcing_and_boundary(CaseReader& r, CaseSpec& c) {
+  const std::string file = c.file.string();
   Section& f = r.section("forcing");
   c.acceleration = f.vec3("acceleration", "m/s^2").value_or(std::array<double, 3>{0, 0, 0});
   c.pressure_gradient = f.vec3("pressure_gradient", "Pa/m").value_or(std::array<double, 3>{0, 0, 0});
@@ -342,7 +362,11 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     if (p0 != p1) b.fail(lbm::face_name(2 * a + (p0 ? 1 : 0)), "periodic faces come in pairs: both or neither of " +
                                                                 std::string(lbm::face_name(2 * a)) + " and " + lbm::face_name(2 * a + 1));
   }
+}
 
+// [initial]: the initial velocity, the water region (two-phase), a shear wave.
+void read_initial(CaseReader& r, CaseSpec& c) {
+  const std::string file = c.file.string();
   Section& in = r.section("initial");
   c.initial_velocity = in.vec3("velocity", "m/s").value_or(std::array<double, 3>{0, 0, 0});
   if (c.two_phase) {
@@ -375,9 +399,12 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     sw.check_unused();
     c.shear_wave = s;
   }
+}
 
+// [output]: directory, schedules and fields.
+void read_output(CaseReader& r, CaseSpec& c) {
   Section& o = r.section("output");
-  c.output_dir = case_dir / o.string("directory").value_or("output");
+  c.output_dir = c.dir / o.string("directory").value_or("output");
   c.fields_every = o.number("fields_every", 0.0, 0, kHuge, false, "s");
   c.series_every = o.number("series_every", 0.0, 0, kHuge, false, "s");
   if (c.two_phase) c.fields.push_back("phase");
@@ -389,33 +416,42 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
         if ((*fl2)[i] == (*fl2)[j]) o.fail("fields", "\"" + (*fl2)[i] + "\" is listed twice");
     c.fields = *fl2;
   }
+}
 
+}  // namespace
+
+CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
+  CaseSpec c;
+  c.dir = case_dir;
+  c.file = case_dir / "case.toml";
+  if (!std::filesystem::is_directory(case_dir))
+    throw CaseError(case_dir.string() + ": not a case directory (it does not exist)");
+  if (!std::filesystem::exists(c.file))
+    throw CaseError(c.file.string() + ": missing file (a case directory holds case.toml)");
+  CaseReader r(c.file.string(), overrides);
+
+  Section& cs = r.section("case");
+  c.name = cs.string("name").value_or(std::filesystem::absolute(case_dir).lexically_normal().filename().string());
+  if (c.name.empty()) c.name = "case";
+  c.description = cs.string("description").value_or("");
+  read_domain(r, c);
+  read_fluids(r, c);
+  read_time(r, c);
+  read_lattice(r, c);
+  read_forcing_and_boundary(r, c);
+  read_initial(r, c);
+  read_output(r, c);
   Section& bd = r.section("body");
   if (bd.present()) {
-    if (!c.two_phase) {
-      // One fluid with a body: the two-phase solver with phi = 1 and the phase field frozen.
-      if (c.collision != lbm::CollisionKind::central_moment)
-        r.section("lattice").fail("collision", "a case with a [body] runs with the central-moment operator only");
-      TwoPhaseSpec tp;
-      tp.one_fluid = true;
-      tp.heavy_density = tp.light_density = c.density;
-      tp.heavy_viscosity = tp.light_viscosity = c.kinematic_viscosity;
-      tp.surface_tension = 0;
-      tp.capillary_start = false;
-      tp.velocity_heavy = tp.velocity_light = c.initial_velocity;  // [initial] velocity
-      ShapeSpec all;
-      all.type = ShapeSpec::Type::box;
-      all.point = {-kHuge, -kHuge, -kHuge};
-      all.vector = {kHuge, kHuge, kHuge};
-      tp.shapes.push_back(all);
-      c.two_phase = tp;
-    }
+    // A body runs with the two-phase kernel (model.hpp, runs_two_phase_kernel), which has only the
+    // central-moment operator.
+    if (!c.two_phase && c.collision != lbm::CollisionKind::central_moment)
+      r.section("lattice").fail("collision", "a case with a [body] runs with the central-moment operator only");
     c.body = read_body(bd, c);
   }
 
   Section& g = r.section("guard");
   c.max_lattice_velocity = g.number("max_lattice_velocity", 0.35, 0, 0.57735, true);
-
   r.check_unused();
   return c;
 }

@@ -53,8 +53,8 @@ struct TwoPhaseSpec {
   std::array<double, 3> velocity_heavy{0, 0, 0}, velocity_light{0, 0, 0};  // m/s
   bool capillary_start = true;  // [initial] pressure = "balanced": add the pressure balancing surface tension
   // [les]
-  // A [fluid] case with a [body]: the two-phase kernel with phi = 1 everywhere and no phase-field
-  // transport (the body coupling lives in the two-phase solver).
+  // Not from a case file: a [fluid] case with a [body] as the two-phase kernel runs it (phi = 1
+  // everywhere, no phase-field transport; model.hpp, one_fluid_as_two_phase).
   bool one_fluid = false;
   std::string les_model = "none";  // "none", "vreman", "smagorinsky"
   double les_constant = 0;         // Vreman c or Smagorinsky C_s

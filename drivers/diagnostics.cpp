@@ -5,6 +5,28 @@
 
 namespace leap::drivers {
 
+namespace {
+
+// The water's centroid and mean velocity, and the air's connected components. Inside a body (volume
+// fraction >= 1/2) is neither water nor air for the components: the air a body carries inside it
+// must not join the cavity behind it.
+void add_interface(Diagnostics& d, const lbm::FlowField& f, const Units& u, const lbm::Faces& faces) {
+  std::vector<double> masked;
+  if (!f.solid.empty()) {
+    masked = f.phi;
+    for (std::size_t k = 0; k < masked.size(); ++k)
+      if (f.solid[k] >= 0.5) masked[k] = 1.0;
+  }
+  const auto itf = freesurface::diagnose_interface(f.nx, f.ny, f.nz, faces, f.solid.empty() ? f.phi : masked, f.ux, f.uy, f.uz);
+  for (int a = 0; a < 3; ++a) {
+    d.water_centroid[a] = itf.water.centroid[a] * u.dx;
+    d.water_velocity[a] = u.velocity_to_si(itf.water.mean_velocity[a]);
+  }
+  d.air_components = itf.air_components;
+}
+
+}  // namespace
+
 Diagnostics diagnose(const lbm::FlowField& f, const Units& u, const lbm::Faces& faces) {
   struct Plane {
     double mass = 0, ke = 0, umax2 = 0, mx = 0, my = 0, mz = 0, phase = 0, lo = 1e300, hi = -1e300;
@@ -68,20 +90,7 @@ Diagnostics diagnose(const lbm::FlowField& f, const Units& u, const lbm::Faces& 
     d.phase_volume = phase * u.dx * u.dx * u.dx;
     d.phi_min = lo;
     d.phi_max = hi;
-    // Inside a body (volume fraction >= 1/2) is neither water nor air for the components: the air a
-    // body carries inside it must not join the cavity behind it.
-    std::vector<double> masked;
-    if (!f.solid.empty()) {
-      masked = f.phi;
-      for (std::size_t k = 0; k < masked.size(); ++k)
-        if (f.solid[k] >= 0.5) masked[k] = 1.0;
-    }
-    const auto itf = freesurface::diagnose_interface(f.nx, f.ny, f.nz, faces, f.solid.empty() ? f.phi : masked, f.ux, f.uy, f.uz);
-    for (int a = 0; a < 3; ++a) {
-      d.water_centroid[a] = itf.water.centroid[a] * u.dx;
-      d.water_velocity[a] = u.velocity_to_si(itf.water.mean_velocity[a]);
-    }
-    d.air_components = itf.air_components;
+    add_interface(d, f, u, faces);
   }
   d.kinetic_energy = u.energy_to_si(ke);
   d.max_lattice_velocity = std::sqrt(umax2);

@@ -99,8 +99,39 @@ double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x) {
   return d;
 }
 
+bool runs_two_phase_kernel(const CaseSpec& c) { return c.two_phase || c.body; }
+
+CaseSpec one_fluid_as_two_phase(const CaseSpec& c) {
+  constexpr double kHuge = 1e30;
+  CaseSpec o = c;
+  TwoPhaseSpec tp;
+  tp.one_fluid = true;
+  tp.heavy_density = tp.light_density = c.density;
+  tp.heavy_viscosity = tp.light_viscosity = c.kinematic_viscosity;
+  tp.surface_tension = 0;
+  tp.capillary_start = false;
+  tp.velocity_heavy = tp.velocity_light = c.initial_velocity;  // [initial] velocity
+  ShapeSpec all;  // water everywhere
+  all.type = ShapeSpec::Type::box;
+  all.point = {-kHuge, -kHuge, -kHuge};
+  all.vector = {kHuge, kHuge, kHuge};
+  tp.shapes.push_back(all);
+  o.two_phase = tp;
+  return o;
+}
+
+Conversion one_fluid_as_two_phase(const Conversion& v) {
+  Conversion o = v;
+  o.nu_light_lattice = v.nu_lattice;
+  o.tau_light = v.tau;
+  o.rho_light_lattice = 1.0;
+  o.sigma_lattice = 0.0;
+  return o;
+}
+
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v) {
-  if (!c.two_phase) return std::make_unique<SinglePhaseModel>(c, v);
+  if (!runs_two_phase_kernel(c)) return std::make_unique<SinglePhaseModel>(c, v);
+  if (!c.two_phase) return make_model(one_fluid_as_two_phase(c), one_fluid_as_two_phase(v));
   const bool dbl = c.precision == lbm::Precision::float64;
   if (c.two_phase->phase_lattice == "D3Q27") return make_two_phase_d3q27_d3q27_double(c, v);  // checked by read_case
   if (c.lattice == lbm::LatticeKind::d3q19)

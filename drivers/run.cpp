@@ -39,7 +39,7 @@ std::string final_json(const CaseSpec& c, const Diagnostics& d0, const Diagnosti
       .add("kinetic_energy_J", last.kinetic_energy)
       .add("max_speed_m_s", last.max_speed)
       .add("max_lattice_velocity", last.max_lattice_velocity);
-  if (c.two_phase)
+  if (runs_two_phase_kernel(c))
     fin.add("phase_volume_m3", last.phase_volume)
         .add("phase_mass_drift", d0.phase_volume > 0 ? (last.phase_volume - d0.phase_volume) / d0.phase_volume : 0.0)
         .add("phi_min", last.phi_min)
@@ -123,7 +123,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
 
   lbm::FlowField field;
   FieldWriter fields(out, c, u);
-  SeriesWriter series(out / "series.csv", bool(c.two_phase));
+  SeriesWriter series(out / "series.csv", runs_two_phase_kernel(c));
   model->fields(field);
   const Diagnostics d0 = measure(field, c, u, faces);
   series.write(0, 0.0, d0);

@@ -27,7 +27,7 @@ Schedule make_schedule(const CaseSpec& c, const Units& u, std::optional<long> st
 
 std::string BlowUpGuard::check(long n, double t, const Diagnostics& d) const {
   const CaseSpec& c = case_;
-  const bool phi_bad = c.two_phase && (d.phi_min < -0.05 || d.phi_max > 1.05);
+  const bool phi_bad = runs_two_phase_kernel(c) && (d.phi_min < -0.05 || d.phi_max > 1.05);
   const std::string model_failure = model_.failure();
   if (d.finite && d.max_lattice_velocity <= c.max_lattice_velocity && !phi_bad && model_failure.empty()) return "";
   if (!model_failure.empty()) return fmt::format("blow-up at step {} (t = {:.6g} s): {}", n, t, model_failure);

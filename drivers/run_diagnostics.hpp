@@ -45,7 +45,7 @@ class BlowUpGuard {
 class PinchOffDetector {
  public:
   // Active only for a body in a two-phase case with water and air.
-  PinchOffDetector(const CaseSpec& c, const Model& m) : model_(m), active_(c.body && c.two_phase && !c.two_phase->one_fluid) {}
+  PinchOffDetector(const CaseSpec& c, const Model& m) : model_(m), active_(c.body && c.two_phase && !c.two_phase->one_fluid) {}  // water and air
   void at_series(double t, const Diagnostics& d, Log& log);
   void summary(JsonObject& s) const;
 

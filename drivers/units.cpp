@@ -24,7 +24,8 @@ static double body_boundary_layer_cells(const CaseSpec& c) {
   return re > 0 ? 5.0 * L / std::sqrt(re) / c.dx : 1e30;
 }
 
-Conversion derive_conversion(const CaseSpec& c) {
+// dt from the case's rule, tau and the lattice numbers (DESIGN 6).
+static Conversion lattice_numbers(const CaseSpec& c) {
   Conversion v;
   Units& u = v.units;
   u.dx = c.dx;
@@ -52,16 +53,27 @@ Conversion derive_conversion(const CaseSpec& c) {
     v.rho_light_lattice = tp.light_density / tp.heavy_density;
     v.sigma_lattice = tp.surface_tension * u.dt * u.dt / (tp.heavy_density * c.dx * c.dx * c.dx);
   }
+  return v;
+}
 
-  auto refuse = [&](const std::string& msg) {
-    throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " + msg);
-  };
+// The time step's rule (file, line, key) as the place to fix an unstable parameter.
+[[noreturn]] static void refuse(const CaseSpec& c, const std::string& msg) {
+  throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " + msg);
+}
+
+// Parameters that cannot run: the peak speed above the lattice-velocity guard, tau <= 1/2.
+static void refuse_unstable(const CaseSpec& c, const Conversion& v) {
   if (v.peak_lattice_velocity >= c.max_lattice_velocity)
-    refuse(fmt::format("unstable parameters: the peak speed {} m/s is {:.4f} in lattice units, above the "
+    refuse(c, fmt::format("unstable parameters: the peak speed {} m/s is {:.4f} in lattice units, above the "
                        "guard [guard] max_lattice_velocity = {}; reduce dt (or dx/peak_speed)",
                        c.peak_speed, v.peak_lattice_velocity, c.max_lattice_velocity));
-  if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse("unstable parameters: tau must exceed 1/2");
-  if (c.two_phase && !c.two_phase->one_fluid) {
+  if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse(c, "unstable parameters: tau must exceed 1/2");
+}
+
+// Water and air: the phase field's boundedness, the capillary time-step limit (refused beyond it),
+// the air's tau, the two-phase lattice-velocity limit.
+static void check_two_phase(const CaseSpec& c, Conversion& v) {
+  if (c.two_phase) {
     const double M = c.two_phase->mobility, W = c.two_phase->width;
     // DESIGN 2: the phase field stays bounded while M >= |u|max W / 4.
     if (M < v.peak_lattice_velocity * W / 4)
@@ -71,8 +83,7 @@ Conversion derive_conversion(const CaseSpec& c) {
     // dt < sqrt(rho_mean dx^3 / (2 pi sigma)), i.e. 2 pi sigma_lat / rho_mean < 1 in lattice units.
     const double cap = 2 * M_PI * v.sigma_lattice / (0.5 * (1.0 + v.rho_light_lattice));
     if (cap >= 1.0)
-      throw CaseError(c.time_origin + ": [time] " + c.time_key + ": " +
-                      fmt::format("unstable parameters: surface tension {} N/m is {:.4g} in lattice units, beyond the capillary "
+      refuse(c, fmt::format("unstable parameters: surface tension {} N/m is {:.4g} in lattice units, beyond the capillary "
                                   "time-step limit (2 pi sigma_lat / rho_mean = {:.3g} >= 1); reduce dt or [fluids] surface_tension",
                                   c.two_phase->surface_tension, v.sigma_lattice, cap));
     if (cap > 0.1)
@@ -84,6 +95,10 @@ Conversion derive_conversion(const CaseSpec& c) {
       v.warnings.push_back(fmt::format("lattice velocity {:.3f} above 0.05, the two-phase stability limit measured in DESIGN 3",
                                        v.peak_lattice_velocity));
   }
+}
+
+// Lattice velocity, tau and forcing near their bounds.
+static void check_lattice(const CaseSpec& c, Conversion& v) {
   if (v.peak_lattice_velocity > 0.1 * (1 + 1e-9))
     v.warnings.push_back(fmt::format("lattice velocity {:.3f} (Mach {:.3f}) above 0.1: compressibility errors grow as Ma^2",
                                      v.peak_lattice_velocity, v.mach));
@@ -100,6 +115,11 @@ Conversion derive_conversion(const CaseSpec& c) {
     v.warnings.push_back(fmt::format("tau = {:.3f} > 3: bounce-back walls lose accuracy; reduce dt", v.tau));
   if (v.acceleration_lattice > 1e-3)
     v.warnings.push_back(fmt::format("body-force acceleration {:.2e} in lattice units is large (> 1e-3)", v.acceleration_lattice));
+}
+
+// The body: its start speed, its thickness in cells, and whether its wall condition suits the
+// boundary layer it will have.
+static void check_body(const CaseSpec& c, Conversion& v) {
   if (c.body) {
     const double sp = std::sqrt(c.body->velocity[0] * c.body->velocity[0] + c.body->velocity[1] * c.body->velocity[1] +
                                 c.body->velocity[2] * c.body->velocity[2]);
@@ -118,6 +138,14 @@ Conversion derive_conversion(const CaseSpec& c) {
       v.warnings.push_back(fmt::format("the body's boundary layer (about 5 L / sqrt(Re) = {:.2f} cells at the peak speed) is resolved: "
                                        "[body] wall = \"free_slip\" leaves out its friction", delta));
   }
+}
+
+Conversion derive_conversion(const CaseSpec& c) {
+  Conversion v = lattice_numbers(c);
+  refuse_unstable(c, v);
+  check_two_phase(c, v);
+  check_lattice(c, v);
+  check_body(c, v);
   for (int k = 0; k < 6; ++k) {
     const auto& w = c.faces[k].velocity;
     const double s = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -137,8 +165,8 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
                    std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);
   s += fmt::format("{} rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",
-                   c.two_phase && !c.two_phase->one_fluid ? "water      " : "fluid      ", c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
-  if (c.two_phase && c.two_phase->one_fluid) {
+                   c.two_phase ? "water      " : "fluid      ", c.density, c.kinematic_viscosity, v.nu_lattice, v.tau, v.omega);
+  if (!c.two_phase && c.body) {
     s += "one fluid   with a [body]: the two-phase kernel with phi = 1, no phase-field transport\n";
   } else if (c.two_phase) {
     const TwoPhaseSpec& tp = *c.two_phase;
@@ -155,9 +183,9 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   }
   // The wall floor of lbm/wall_floor.hpp, where it raises a fluid's tau: the two-phase kernel, and
   // the single-phase central-moment one.
-  if (c.two_phase || c.collision == lbm::CollisionKind::central_moment) {
-    const double least = !c.two_phase || c.two_phase->one_fluid ? v.tau - 0.5 : std::min(v.tau, v.tau_light) - 0.5;
-    const double floor = c.two_phase ? lbm::kWallTauFloor : lbm::kSinglePhaseWallTauFloor;
+  if (runs_two_phase_kernel(c) || c.collision == lbm::CollisionKind::central_moment) {
+    const double least = !c.two_phase ? v.tau - 0.5 : std::min(v.tau, v.tau_light) - 0.5;
+    const double floor = runs_two_phase_kernel(c) ? lbm::kWallTauFloor : lbm::kSinglePhaseWallTauFloor;
     if (walls_meet(c, u) && least < floor)
       s += fmt::format("walls       tau - 1/2 >= {} in the fluid cells next to a wall (here from {:.3g}): at small tau an edge "
                        "where two bounce-back walls meet is unstable (lbm/wall_floor.hpp)\n", floor, least);

@@ -9,6 +9,7 @@
 #include <array>
 
 #include "drivers/case_spec.hpp"
+#include "drivers/model.hpp"
 #include "drivers/output.hpp"
 #include "drivers/toml_reader.hpp"
 #include "drivers/units.hpp"
@@ -215,11 +216,15 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   EXPECT_NE(fixed.find("fixed"), std::string::npos) << fixed;
   const std::string unknown = error_of("body_key", tp + sphere + "colour = \"red\"\n");
   EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
-  // One fluid with a body: the two-phase kernel with phi = 1 (central moments only).
+  // One fluid with a body: the case stays one fluid; the model runs it with the two-phase kernel,
+  // phi = 1 (central moments only).
   const CaseSpec one = read_case(write_case("body_one", std::string(kValid) + sphere));
-  ASSERT_TRUE(one.two_phase);
-  EXPECT_TRUE(one.two_phase->one_fluid);
-  EXPECT_DOUBLE_EQ(one.two_phase->light_density, one.two_phase->heavy_density);
+  EXPECT_FALSE(one.two_phase);
+  EXPECT_TRUE(runs_two_phase_kernel(one));
+  const CaseSpec kernel = one_fluid_as_two_phase(one);
+  ASSERT_TRUE(kernel.two_phase);
+  EXPECT_TRUE(kernel.two_phase->one_fluid);
+  EXPECT_DOUBLE_EQ(kernel.two_phase->light_density, kernel.two_phase->heavy_density);
   const std::string bgk = error_of("body_bgk", std::string(kValid) + "[lattice]\ncollision = \"bgk\"\n" + sphere);
   EXPECT_NE(bgk.find("central-moment"), std::string::npos) << bgk;
   // A mesh that is not watertight is refused with the file, the key, the line and the counts.
