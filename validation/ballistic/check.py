@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Ballistic flight: a free sphere through air against the paper's trajectory (35).
 
-x_b(t) = x0 + v0 t cos(alpha), y_b(t) = y0 + v0 t sin(alpha) - g t^2 / 2 (paper eq. 35). Required (issue 4):
+x_b(t) = x0 + v0 t cos(alpha), y_b(t) = y0 + v0 t sin(alpha) - g t^2 / 2 (paper eq. 35). Required:
 the largest distance between LEAP's centre of mass (body.csv) and (35) over the flight below 0.5 % of the
 range v0^2 sin(2 alpha) / g. The sphere is steel (7800 kg/m^3) so that the air drag, which (35) neglects,
 stays near 0.1 % of the range; the measured deviation is reported with the air force. Quick (ctest): the

@@ -9,7 +9,7 @@ comes back. At the end of the run a
 circle is fitted (least squares, Kasa's algebraic fit) to the phi = 1/2 contour points more than two
 interface widths above the wall, and the angle follows from the circle's centre height y_c and radius R:
 cos(theta) = -y_c / R (Young's equilibrium: the free surface of a static drop is a circular arc that
-meets the wall at theta). Required (issue 3): |theta - theta_imposed| < 3 degrees at equilibrium, at a
+meets the wall at theta). Required: |theta - theta_imposed| < 3 degrees at equilibrium, at a
 drop radius of 40 cells. Equilibrium is checked: the angle changes by less than 0.5 degrees over the
 last fifth of the run (this check's criterion). Quick (ctest): radius 20 cells, shorter run, within 5 degrees.
 """
@@ -25,7 +25,7 @@ CASE = os.path.join(common.VALIDATION_DIR, "contact_angle")
 ANGLES = (30.0, 90.0, 150.0)
 DX = 3.125e-8        # m (case.toml)
 W = 4.0              # cells (case.toml [interface] width)
-TOL, TOL_QUICK = 3.0, 5.0       # degrees: issue tolerance; quick (R0 = 20 cells) tolerance
+TOL, TOL_QUICK = 3.0, 5.0       # degrees: acceptance criterion; quick (R0 = 20 cells) tolerance
 TOL_STEADY = 0.5                # degrees over the last fifth of the run (this check)
 SOURCE = "imposed contact angle (Young); wetting condition of Fakhari & Bolster 2017"
 # Full: drop of radius 40 cells on a 256 x 72 wall; quick: 20 cells on 128 x 40. tau = 0.65 (nu_lat = 0.05

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Stability in the paper's regime: air blown at -5 m/s over still water, 4 x 3 x 2 m, dx = 0.05 m, 2 s.
 
-Required (issue 3): with Vreman LES on (case.toml [les]), the run completes (no blow-up), relative
+Required (the project's stability criteria): with Vreman LES on (case.toml [les]), the run completes (no blow-up), relative
 phase-mass drift below 0.1 %, and phi within [-0.01, 1.01] over the whole run (from series.csv).
 Quick (ctest): the same criteria over the first 0.25 s.
 """
@@ -14,7 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import common  # noqa: E402
 
 CASE = os.path.join(common.VALIDATION_DIR, "kh_stress")
-SOURCE = "issue 3 stability criteria (paper sec. 3 set-up)"
+SOURCE = "the project's stability criteria (paper sec. 3 set-up)"
 
 
 def main():
@@ -24,7 +24,7 @@ def main():
     series = common.read_series(out)
     phi_min, phi_max = float(np.min(series["phi_min"])), float(np.max(series["phi_max"]))
     drift = abs(summary["final"]["phase_mass_drift"])
-    res.require("kh_stress LES model", summary["les"], "vreman", "issue 3: LES on", summary["les"] == "vreman")
+    res.require("kh_stress LES model", summary["les"], "vreman", "the project's stability criteria: LES on", summary["les"] == "vreman")
     res.require("kh_stress run status", summary["status"], "completed", SOURCE, summary["status"] == "completed")
     res.require("kh_stress phase mass drift", drift, "< 1e-3", SOURCE, drift < 1e-3)
     res.require("kh_stress phi range", "[%.3e, %.6f]" % (phi_min, phi_max), "within [-0.01, 1.01]", SOURCE,

@@ -4,7 +4,7 @@
 Reference: the steady two-layer solution in layered_poiseuille_analytic.csv (formula from Fakhari,
 Mitchell, Leonardi & Bolster 2017, Phys. Rev. E 96, 053301; its header gives it), fluid A = water
 (0 < y - h < h), fluid B = air, M = mu_A / mu_B. The formula below is first checked against the CSV's
-tabulated values (M = 1, 10, 100, 1000). Required (issue 3): L2 error of u(y) relative to the
+tabulated values (M = 1, 10, 100, 1000). Required: L2 error of u(y) relative to the
 analytic profile, sqrt(sum (u - u_a)^2 / sum u_a^2) over the cell centres, below 2 % for M = 53 and
 M = 1000 at the finest resolution (2h = 128 cells); convergence shown at 32, 64, 128 cells. Steady
 state: the profile changes by less than 1e-4 (relative L2) over the last tenth of the run (this check).

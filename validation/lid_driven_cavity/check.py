@@ -19,9 +19,9 @@ CASE = os.path.join(common.VALIDATION_DIR, "lid_driven_cavity")
 GHIA = os.path.join(CASE, "ghia1982_cavity_re1000.csv")
 U_LID = 0.01        # m/s (case.toml, y_max moving_wall)
 L = 0.1             # m (case.toml)
-TOL = 0.03          # issue tolerance: max |u - u_Ghia| / U_lid at 128 x 128
+TOL = 0.03          # acceptance criterion: max |u - u_Ghia| / U_lid at 128 x 128
 TOL_QUICK = 0.06    # looser tolerance for the coarse quick run (64 x 64 cells)
-# steady state: |KE(end) - KE(90 % of run)| / KE(end) < 1 %. Not an issue tolerance: velocities scale as
+# steady state: |KE(end) - KE(90 % of run)| / KE(end) < 1 %. Not an acceptance criterion: velocities scale as
 # sqrt(KE), so a 1 % KE drift moves them by about 0.5 % of U_lid, a sixth of the 0.03 figure tolerance.
 TOL_STEADY = 1e-2
 SOURCE = "Ghia, Ghia & Shin (1982) J. Comput. Phys. 48, 387, Tables I-II, Re = 1000"

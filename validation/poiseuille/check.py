@@ -17,7 +17,7 @@ import common  # noqa: E402
 H = 0.01            # m, channel height (case.toml)
 A = 8.0e-6          # m/s^2, body-force acceleration (case.toml)
 NU = 1.0e-6         # m^2/s (case.toml)
-MIN_ORDER = 1.8     # issue tolerance: second-order scheme, order >= 1.8
+MIN_ORDER = 1.8     # acceptance criterion: second-order scheme, order >= 1.8
 SOURCE = "plane Poiseuille flow, White, Viscous Fluid Flow (3rd ed.) sec. 3-3.2"
 
 # (case directory, label, cells across the simulated height for full / quick, simulated height)
@@ -65,9 +65,9 @@ def main():
             res.report("%s L2 error N=%d" % (tag, ns[-1]), errors[-1], SOURCE)
             if required:
                 res.require("%s order (N=%d/%d)" % (tag, ns[-2], ns[-1]), pair, ">= %.1f" % MIN_ORDER,
-                            "issue tolerance; " + SOURCE, pair >= MIN_ORDER)
+                            "acceptance criterion; " + SOURCE, pair >= MIN_ORDER)
                 res.require("%s least-squares order" % tag, fit, ">= %.1f" % MIN_ORDER,
-                            "issue tolerance; " + SOURCE, fit >= MIN_ORDER)
+                            "acceptance criterion; " + SOURCE, fit >= MIN_ORDER)
             else:
                 res.report("%s order (N=%d/%d)" % (tag, ns[-2], ns[-1]), pair, SOURCE,
                            "TRT magic 3/16 is exact for Poiseuille: error is round-off/transient, order not meaningful")

@@ -11,7 +11,7 @@ Positions (y - 2L) / L of the phi = 1/2 contour, linear interpolation in y betwe
 highest crossing in the edge column (x_ref = 0, cell 0), spike = the lowest crossing in the centre column
 (x_ref = L/2, cell N/2); t* = t / sqrt(L / (g At)), snapshots every 0.05 in t*, interpolated linearly to the
 reference times.
-Required (issue 3): max |y_LEAP - y_ref| / L < 0.05 for the bubble and for the spike over the reference points with
+Required: max |y_LEAP - y_ref| / L < 0.05 for the bubble and for the spike over the reference points with
 t* <= 2.5, at L = 128 cells (full run: 32, 64, 128 cells; a run that blows up before t* = 2.5 fails).
 Quick (ctest): L = 32 cells up to t* = 1.25, the same figure < 0.20 (looser: the 5 % at 128 cells scaled to
 32 cells at first order; the window is shorter because at L = 32 cells, with the reference's Pe = 1000, the
@@ -31,8 +31,8 @@ import common  # noqa: E402
 CASE = os.path.join(common.VALIDATION_DIR, "rayleigh_taylor")
 REF = os.path.join(CASE, "rayleigh_taylor_At0.5_Re3000_Fakhari2017.csv")
 SOURCE = "Fakhari et al. (2017) PRE 96 053301 Fig. 6 (CEA LBM_Saclay digitisation)"
-T_END = 2.5          # issue: up to t* = 2.5
-TOL = 0.05           # issue tolerance: |y - y_ref| / L
+T_END = 2.5          # acceptance criterion: up to t* = 2.5
+TOL = 0.05           # acceptance criterion: |y - y_ref| / L
 TOL_QUICK = 0.20     # quick (L = 32 cells), see the docstring
 T_END_QUICK = 1.25   # quick window (see the docstring)
 CELLS = [32, 64, 128]
@@ -149,7 +149,7 @@ def main():
             ax_e.plot(*zip(*finite), "o-", label=kind)
         res.require("rayleigh_taylor %s max |y - y_ref|/L, t* <= %g, at L = %d cells%s" % (
                     kind, t_end, cells[-1], " (quick)" if args.quick else ""), devs[kind][-1], "< %g" % tol,
-                    ("quick tolerance (docstring); " if args.quick else "issue tolerance; ") + SOURCE,
+                    ("quick tolerance (docstring); " if args.quick else "acceptance criterion; ") + SOURCE,
                     bool(devs[kind][-1] < tol))
     ax_y.axvline(t_end, color="0.6", lw=0.8, ls=":")
     ax_y.set(xlabel="t* = t / sqrt(L / (g At))", ylabel="(y - 2L) / L", title="bubble (edge) and spike (centre)")

@@ -2,7 +2,7 @@
 """Rigid-body dynamics alone (CVODE): torque-free asymmetric top and a body under constant force.
 
 The ODE has no case file of its own: this check runs the RigidBody unit tests (tests/test_rigid_body.cpp,
-next to the leap binary in build/tests/leap_tests) and reads the figures they record. Required (issue 4):
+next to the leap binary in build/tests/leap_tests) and reads the figures they record. Required:
 the torque-free asymmetric top (moments 1, 2, 3) conserves its kinetic energy and |L| to 1e-8 relative over
 100 rotation periods; a body under constant force plus gravity follows x0 + v0 t + (F/m + g) t^2 / 2
 (closed form, 1e-9 relative over 2 s). The other RigidBody tests (Euler's equations against RK4, event

@@ -14,7 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import common  # noqa: E402
 
 NU = 1.0e-6        # m^2/s (case.toml)
-TOL = 0.01         # issue tolerance: |nu_measured / nu - 1| < 1 %
+TOL = 0.01         # acceptance criterion: |nu_measured / nu - 1| < 1 %
 SOURCE = "linearised Navier-Stokes decaying shear wave u = A exp(-nu k^2 t) sin(k y)"
 COLLISIONS = ["bgk", "trt", "central_moment"]
 CASE = os.path.join(common.VALIDATION_DIR, "shear_wave")
@@ -49,7 +49,7 @@ def main():
         print("shear_wave  %s  nu_measured = %.6e m^2/s  (nu = %.1e, tau = %.3f, %d snapshots, t_end = %.0f s, "
               "nu k^2 t_end = %.2f)" % (coll, nu_m, NU, summary["tau"], m.sum(), t[-1], NU * k ** 2 * t[-1]))
         res.require("shear_wave %s nu_measured/nu - 1" % coll, float(err), "|.| < %g" % TOL,
-                    "issue tolerance; " + SOURCE, abs(err) < TOL)
+                    "acceptance criterion; " + SOURCE, abs(err) < TOL)
         ax_a.semilogy(t, a, "o", ms=3, label="%s" % coll)
         ax_r.plot(t, a / (a[0] * np.exp(-NU * k ** 2 * t)) - 1, ".-", label=coll)
     ax_a.semilogy(t, a[0] * np.exp(-NU * k ** 2 * t), "k-", label="A0 exp(-nu k^2 t)")

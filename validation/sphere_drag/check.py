@@ -2,9 +2,9 @@
 """Fixed sphere in a uniform stream: drag coefficient against Schiller & Naumann at Re = 20 and 100.
 
 C_D = 24 / Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933, as given by Clift, Grace & Weber 1978,
-"Bubbles, Drops and Particles", table 5.2); required within 5 % at the finest resolution (issue 4), with
-the trend over D = 8, 12 and 16 cells shown for both. One quarter of the flow (symmetry
-planes through the axis), inflow at the free-stream speed upstream, zero-gradient outflow downstream,
+"Bubbles, Drops and Particles", table 5.2); required within 5 % at the finest resolution (the project's
+acceptance criterion), with the trend over D = 8, 12 and 16 cells shown for both. One quarter of the flow
+(symmetry planes through the axis), inflow at the free-stream speed upstream, zero-gradient outflow downstream,
 free-slip sides. The domain depends on Re, since the slower the flow the farther its disturbance reaches:
 Re 20: inflow 15 D upstream, outflow 8 D downstream, sides 8 D from the axis (a domain study at 8 cells,
 docs/bodies.md: the case file's old 5 D / 15 D / 4 D domain read 2.2 points higher; 20 D upstream or
