@@ -10,7 +10,7 @@
 // so that a forced cell leaves the collision with exactly u_s. DESIGN 4's probe found that this
 // choice, unlike the one that sets the half-step velocity to u_s (a_b = 2 B (u_s - u*)), does not
 // drive a period-2 oscillation of a free body. The force density on the fluid is rho a_b; the body
-// feels minus its sum (plus the internal-fluid terms, body/ and drivers/body_coupling.hpp).
+// feels minus its sum (plus the internal-fluid terms, body/coupling.hpp).
 // Where the surface passes: the solid cells within 2 cells of it are ghost cells (Tseng & Ferziger
 // 2003, J. Comput. Phys. 192, 593): their target is the velocity that puts the body's velocity on
 // the surface itself, by linear extrapolation from a probe in the fluid (SolidSurfaceCell), so the
@@ -19,7 +19,7 @@
 // everywhere): the drag of a sphere at Re = 20 came out 17.8 % high at 8 cells per diameter, as
 // for a sphere half a cell larger: in a steady flow any weight B > 0 applied every step drives the
 // cell to u_s.
-// The solid cells' pressure (one-fluid cases; drivers/body_coupling.hpp): before its collision, a
+// The solid cells' pressure (one-fluid cases; body/coupling.hpp): before its collision, a
 // ghost cell's p* (the zeroth moment) is set to the value extrapolated from its probe,
 // P_probe - L rho_probe g . n / c_s^2 with P = p* rho (the hydrostatic normal gradient; viscous,
 // curvature and acceleration terms left out), divided by the cell's rho; the deeper solid cells get

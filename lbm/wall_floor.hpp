@@ -13,8 +13,8 @@
 // for 9000 steps. A floor on the edge cells alone (within 1, 2 or 3 cells of both walls) moved the
 // blow-up to the neighbouring cells. Single-phase D3Q27 with a standing sound wave along the edge
 // blew up at tau - 1/2 = 1.3e-3 and below and ran at 1.3e-2.
-// This is where the sphere-entry runs of issue 4 blew up (the bottom corner at 64 ms, the no-slip
-// top at 54 ms) and why the ballistic case had free-slip walls.
+// This is where the sphere-entry runs blew up without the floor (the bottom corner at 64 ms, the
+// no-slip top at 54 ms).
 // What the floor does to the physics: the wall's boundary layer at these tau is far thinner than a
 // cell (the solver warns about it), so the first cell is no resolved boundary layer either way; the
 // floor raises the viscosity there to nu = 0.01 lattice units (tau - 1/2 = 0.03; 0.02 in the
@@ -31,8 +31,8 @@ namespace leap::lbm {
 inline constexpr double kWallTauFloor = 0.03;  // two-phase kernel (velocity_based.hpp)
 
 // The single-phase central-moment kernel's floor, lower. Measured (docs/collision.md, "Walls at
-// small tau"): the linear analysis of the rest state (docs/experiments/edge_stability.cpp) at
-// tau - 1/2 = 1e-5 finds a growing mode in a closed 4^3 box with the floor at 0.01 and none at
+// small tau"): the linear analysis of the rest state (edge_stability.cpp, in the git history of
+// docs/experiments/) at tau - 1/2 = 1e-5 finds a growing mode in a closed 4^3 box with the floor at 0.01 and none at
 // 0.015, 0.02 or 0.03; a closed 20^3 box with a standing sound wave blew up at step 8316 with the
 // floor at 0.01 and ran 22,400 steps at 0.02. 0.03 would raise the wall viscosity of cases that
 // need little: the 64-cell lid-driven cavity (tau - 1/2 = 0.0192) left Ghia's profiles by 7.7%

@@ -87,7 +87,7 @@ position = [0.01, 0.01, 0.01]
 
 // Both walls: the no-slip body's load (forcing and internal fluid) and the free-slip body's (the
 // surface pressure alone, over the outermost surface cells with their common area from the
-// divergence theorem, body_coupling.hpp). Measured (the mean load of steps 201 to 400, below): no slip
+// divergence theorem, body/coupling.hpp). Measured (the mean load of steps 201 to 400, below): no slip
 // +1.24% in water, +1.23% in air; free slip +1.27% and +1.25% (at step 40 free slip gave +0.58 and +0.65%);
 // with one cell face per cell instead, a shell one cell deep, 4 pi (R^2 - R + 1/3), would give a
 // 10-cell sphere 19% too little area.
@@ -109,9 +109,9 @@ TEST(BodyCoupling, FixedSphereFeelsArchimedesBuoyancy) {
       // The still fluid starts without its hydrostatic pressure in the closed box: sound waves swing
       // the load by about +-10% for hundreds of steps (measured, water, no slip: 1.11 at step 20, 0.96
       // at 60, 0.98 to 1.04 from 200 to 400). So the load is the mean over steps 201 to 400, not one
-      // step's (step 40 was used until session 16: 1.4% off, then 2.05% once the wall floor of
-      // lbm/wall_floor.hpp damped the waves at the walls differently; the means over 201 to 400 are
-      // +1.10% before the floor and +1.24% with it).
+      // step's (at step 40 the load was 1.4% off without the wall floor of lbm/wall_floor.hpp and
+      // 2.05% with it, which damps the waves at the walls differently; the means over 201 to 400 are
+      // +1.10% without the floor and +1.24% with it).
       std::array<double, 3> F{0, 0, 0};
       for (int n = 1; n <= 400; ++n) {
         model->step();
@@ -211,7 +211,7 @@ TEST(BodyCoupling, FreeSphereDeceleratesSmoothlyAndConservesMomentum) {
 
 // body.csv's force is the mean over the steps since the row before, not the last step's load: a
 // moving body's load takes one-step kicks as cells join or leave its map, and a row every k steps
-// would sample only some phases of them (drivers/body_coupling.hpp: a drag coefficient of 2.87
+// would sample only some phases of them (drivers/body_case.hpp: a drag coefficient of 2.87
 // from such rows against 1.36 over all steps, measured). A sphere moving at a prescribed 0.01 m/s
 // through still water in a periodic box; the reference is the per-step load of the body summary.
 TEST(BodyCoupling, SeriesRowsCarryTheMeanLoadSinceTheRowBefore) {

@@ -18,7 +18,7 @@ const RigidBody::LoadFn kNoLoads = [](double, const RigidBodyState&) { return Lo
 
 // Torque-free asymmetric top (principal moments 1, 2, 3 kg m^2), spun mostly about the axis of
 // the largest moment with a tilt: L is constant in the world frame and the kinetic energy
-// L . omega / 2 is constant; the orientation integration is what can break the second. Issue 4:
+// L . omega / 2 is constant; the orientation integration is what can break the second. Required:
 // both to 1e-8 relative over 100 rotation periods.
 TEST(RigidBody, TorqueFreeAsymmetricTopConservesEnergyAndAngularMomentum) {
   const Eigen::Matrix3d J = Eigen::Vector3d(1.0, 2.0, 3.0).asDiagonal();

@@ -73,7 +73,7 @@ TEST(TwoPhase, PhaseMassIsConservedWithTheD3Q27PhaseFieldLesAndWetting) {
 
 // Laplace law in 3D, Delta p = 2 sigma / R. At R = 8 cells (W = 4) the diffuse interface costs a
 // few percent (measured +3.5% with the lattice surface-tension factor and the balanced start,
-// +3.0% started from p* = 0, -3.5% without the factor); the 2% requirement of issue 3 applies at
+// +3.0% started from p* = 0, -3.5% without the factor); the 2% requirement applies at
 // R = 32 (validation/laplace).
 TEST(LaplacePressure, SmallDropMatchesTwoSigmaOverRadiusWithinFivePercent) {
   const int n = 32;
