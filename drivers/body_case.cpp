@@ -22,7 +22,7 @@ std::unique_ptr<body::ImmersedBody> make_body(const CaseSpec& c) {
   const Eigen::Matrix3d R = s.q.toRotationMatrix();
   s.P = m * vec(b.velocity);
   s.L = R * (b.density * mp.inertia) * R.transpose() * vec(b.angular_velocity);
-  auto body = std::make_unique<body::ImmersedBody>(b.kinematics, b.density, b.contact_angle * M_PI / 180.0, s, 0.0,
+  auto body = std::make_unique<body::ImmersedBody>(b.kinematics, b.density, Units::degrees_to_radians(b.contact_angle), s, 0.0,
                                                    vec(c.acceleration));
   auto dof = [](const std::string& d) {
     return d == "fixed" ? body::Dof::fixed : d == "prescribed" ? body::Dof::prescribed : body::Dof::free;
@@ -32,7 +32,25 @@ std::unique_ptr<body::ImmersedBody> make_body(const CaseSpec& c) {
     body->dynamics().set_translation(a, dof(b.translation[a]), [vel](double) { return vel; });
     body->dynamics().set_rotation(a, dof(b.rotation[a]), [om](double) { return om; });
   }
-  for (const BodyEventSpec& e : b.events) body->dynamics().add_event({e.name, e.axis, e.level, e.direction});
+  for (const BodyEventSpec& e : b.events) {
+    body->dynamics().add_event({e.name, e.axis, e.level, e.direction});
+    if (!e.set_velocity && !e.set_angular_velocity) continue;
+    const auto v = e.set_velocity, w = e.set_angular_velocity;
+    const auto& trans = b.translation;
+    const auto& rot = b.rotation;
+    body->dynamics().on_event(e.name, [v, w, trans, rot](const body::EventHit&, body::RigidBody& d) {
+      for (int a = 0; a < 3; ++a) {
+        if (v && trans[a] == "prescribed") {
+          const double va = (*v)[a];
+          d.set_translation(a, body::Dof::prescribed, [va](double) { return va; });
+        }
+        if (w && rot[a] == "prescribed") {
+          const double wa = (*w)[a];
+          d.set_rotation(a, body::Dof::prescribed, [wa](double) { return wa; });
+        }
+      }
+    });
+  }
   body->constrain();
   return body;
 }

@@ -216,6 +216,15 @@ void read_body_events(Section& s, const CaseSpec& c, BodySpec& b) {
       ev.level = e.required_number("level", -kHuge, kHuge, false, "m");
       const std::string d = e.choice("direction", {"up", "down", "either"}, "either");
       ev.direction = d == "up" ? 1 : d == "down" ? -1 : 0;
+      ev.set_velocity = e.vec3("set_velocity", "m/s");
+      ev.set_angular_velocity = e.vec3("set_angular_velocity", "rad/s");
+      for (int a = 0; a < 3; ++a) {
+        if (ev.set_velocity && (*ev.set_velocity)[a] != 0 && b.translation[a] != "prescribed")
+          e.fail("set_velocity", fmt::format("axis {} is not prescribed: an event sets the velocity of prescribed axes only", a));
+        if (ev.set_angular_velocity && (*ev.set_angular_velocity)[a] != 0 && b.rotation[a] != "prescribed")
+          e.fail("set_angular_velocity",
+                 fmt::format("rotation axis {} is not prescribed: an event sets the angular velocity of prescribed axes only", a));
+      }
       e.check_unused();
       b.events.push_back(ev);
     }

@@ -67,6 +67,9 @@ struct BodyEventSpec {
   int axis = 1;
   double level = 0;   // m
   int direction = 0;  // +1 upward, -1 downward, 0 either
+  // Actions at the event: the prescribed translation / rotation axes take these velocities from the
+  // root time on (m/s, rad/s; the components of other axes must be 0).
+  std::optional<std::array<double, 3>> set_velocity, set_angular_velocity;
 };
 
 struct BodySpec {

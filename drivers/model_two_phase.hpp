@@ -186,7 +186,7 @@ class TwoPhaseModel final : public Model {
     p.phase.mobility = tp.mobility;
     p.phase.width = tp.width;
     for (int k = 0; k < 6; ++k) {
-      p.phase.contact_angle[std::size_t(k)] = c.faces[k].contact_angle * M_PI / 180.0;
+      p.phase.contact_angle[std::size_t(k)] = Units::degrees_to_radians(c.faces[k].contact_angle);
       p.phase.face_phase[std::size_t(k)] = c.faces[k].inflow_outflow ? c.faces[k].phase : 0.0;
     }
     p.les = tp.les_model == "vreman"        ? lbm::LesModel::vreman

@@ -45,13 +45,13 @@ static Conversion lattice_numbers(const CaseSpec& c) {
   v.acceleration_lattice = u.acceleration_to_lattice(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
   v.reynolds_cell = v.peak_lattice_velocity / v.nu_lattice;
   for (int a = 0; a < 3; ++a)
-    v.force_density_lattice[a] = c.pressure_gradient[a] * u.dt * u.dt / (c.density * c.dx);
+    v.force_density_lattice[a] = u.force_density_to_lattice(c.pressure_gradient[a]);
   if (c.two_phase) {
     const TwoPhaseSpec& tp = *c.two_phase;
     v.nu_light_lattice = u.viscosity_to_lattice(tp.light_viscosity);
     v.tau_light = 0.5 + 3.0 * v.nu_light_lattice;
     v.rho_light_lattice = tp.light_density / tp.heavy_density;
-    v.sigma_lattice = tp.surface_tension * u.dt * u.dt / (tp.heavy_density * c.dx * c.dx * c.dx);
+    v.sigma_lattice = u.surface_tension_to_lattice(tp.surface_tension);  // rho0 is the water's density
   }
   return v;
 }
@@ -207,7 +207,7 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   }
   s += fmt::format("speed       peak {:.6g} m/s -> u_lat = {:.5f}, lattice Mach = {:.5f}, cell Reynolds = {:.4g}\n",
                    c.peak_speed, v.peak_lattice_velocity, v.mach, v.reynolds_cell);
-  s += fmt::format("forcing     |a| = {:.6g} m/s^2 -> {:.4e} lattice\n", v.acceleration_lattice * u.dx / (u.dt * u.dt),
+  s += fmt::format("forcing     |a| = {:.6g} m/s^2 -> {:.4e} lattice\n", u.acceleration_to_si(v.acceleration_lattice),
                    v.acceleration_lattice);
   for (const auto& w : v.warnings) s += "warning     " + w + "\n";
   return s;

@@ -15,6 +15,12 @@ struct Units {
   double velocity_scale() const { return dt / dx; }
   double viscosity_to_lattice(double nu) const { return nu * dt / (dx * dx); }
   double acceleration_to_lattice(double a) const { return a * dt * dt / dx; }
+  double acceleration_to_si(double a_lat) const { return a_lat * dx / (dt * dt); }
+  // A force per volume (Pa/m, e.g. a pressure gradient) and a surface tension (N/m).
+  double force_density_to_lattice(double f) const { return f * dt * dt / (rho0 * dx); }
+  double surface_tension_to_lattice(double sigma) const { return sigma * dt * dt / (rho0 * dx * dx * dx); }
+  // Case files give angles in degrees; everything inside takes radians.
+  static double degrees_to_radians(double degrees) { return degrees * M_PI / 180.0; }
   double density_to_si(double rho) const { return rho * rho0; }
   double pressure_to_si(double p_lat) const { return p_lat * rho0 * dx * dx / (dt * dt); }
   double mass_to_si(double m_lat) const { return m_lat * rho0 * dx * dx * dx; }

@@ -257,3 +257,30 @@ TEST(Kinematics, TaitBryanAnglesDoNotWrap) {
   EXPECT_GT(angles(180, 0, 0)[0], 0);
   EXPECT_FALSE(std::signbit(angles(0, 0, 0)[1]));
 }
+
+// The case file's event actions: a sphere prescribed to move at 5 mm/s along x, whose event at
+// x = 12.2 mm sets its velocity to 0 (set_velocity), stops there, at the root time, not at the end
+// of the fluid step in which it crossed (dt = 2 ms, 10 um of travel per step).
+TEST(Kinematics, ACaseFileEventStopsAPrescribedMotionAtItsLevel) {
+  const CaseSpec c = read_case(write_case(
+      "stop", periodic_case("shape = \"sphere\"\nradius = 0.004\ntranslation = [\"prescribed\", \"fixed\", \"fixed\"]\n"
+                            "rotation = [\"fixed\", \"fixed\", \"fixed\"]\nvelocity = [0.005, 0.0, 0.0]\n"
+                            "events = [{ name = \"stop\", axis = \"x\", level = 0.01225, direction = \"up\", "
+                            "set_velocity = [0.0, 0.0, 0.0] }]\n")));
+  const Conversion v = derive_conversion(c);
+  auto model = make_model(c, v);
+  for (int n = 0; n < 40; ++n) model->step();  // 0.08 s: 0.4 mm at 5 mm/s without the stop
+  const std::string s = model->body_summary();
+  const std::size_t p = s.find("\"position_m\": [");
+  ASSERT_NE(p, std::string::npos) << s;
+  EXPECT_NEAR(std::strtod(s.c_str() + p + 15, nullptr), 0.01225, 1e-10);
+  EXPECT_NE(s.find("\"events\": 1"), std::string::npos) << s;
+  // Only prescribed axes can be set.
+  try {
+    read_case(write_case("stop_bad", periodic_case("shape = \"sphere\"\nradius = 0.004\nevents = [{ name = \"e\", axis = \"x\", "
+                                                   "level = 0.013, set_velocity = [1.0, 0.0, 0.0] }]\n")));
+    ADD_FAILURE() << "a set_velocity on a free axis was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("set_velocity"), std::string::npos) << e.what();
+  }
+}
