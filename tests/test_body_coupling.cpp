@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "case_files.hpp"
 #include "drivers/case_spec.hpp"
 #include "drivers/model.hpp"
 #include "drivers/units.hpp"
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("leap_body_test_" + name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "case.toml") << text;
-  return dir;
-}
+fs::path write_case(const std::string& name, const std::string& text) { return leap::tests::write_case("body_test", name, text); }
 
 // The three numbers of "key": [a, b, c] in summary JSON text. (Plain parsing: std::regex here tripped
 // a false -Wmaybe-uninitialized of GCC 12 in the sanitizer build.)
@@ -287,16 +283,7 @@ kinematic_viscosity = 1e-6
 peak_speed = 0.01
 dt = 1e-3
 end_time = 1.0
-[lattice]
-velocity_set = "D3Q27"
-[boundary]
-x_min = "periodic"
-x_max = "periodic"
-y_min = "periodic"
-y_max = "periodic"
-z_min = "periodic"
-z_max = "periodic"
-)" + fixed_sphere_in_stream("[0.01, 0.01, 0.01]");
+)" + leap::tests::kPeriodicD3Q27 + fixed_sphere_in_stream("[0.01, 0.01, 0.01]");
   const CaseSpec c = read_case(write_case("one_fluid_initial", text));
   const Conversion v = derive_conversion(c);
   auto model = make_model(c, v);

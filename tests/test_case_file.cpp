@@ -8,6 +8,7 @@
 #include <limits>
 #include <array>
 
+#include "case_files.hpp"
 #include "drivers/case_spec.hpp"
 #include "drivers/model.hpp"
 #include "drivers/output.hpp"
@@ -39,12 +40,7 @@ z_min = "periodic"
 z_max = "periodic"
 )";
 
-fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("leap_case_test_" + name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "case.toml") << text;
-  return dir;
-}
+fs::path write_case(const std::string& name, const std::string& text) { return leap::tests::write_case("case_test", name, text); }
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "body/mesh.hpp"
+#include "case_files.hpp"
 #include "body/rigid_body.hpp"
 #include "drivers/body_case.hpp"
 #include "drivers/case_spec.hpp"
@@ -24,12 +25,7 @@ using lb::Vec3;
 
 namespace {
 
-fs::path write_case(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("leap_kinematics_test_" + name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "case.toml") << text;
-  return dir;
-}
+fs::path write_case(const std::string& name, const std::string& text) { return leap::tests::write_case("kinematics_test", name, text); }
 
 // One fluid (water) in a periodic 24^3 box of 1 mm cells, tau = 0.8, with the body given.
 std::string periodic_case(const std::string& body) {
@@ -43,16 +39,7 @@ dynamic_viscosity = 0.1
 peak_speed = 0.01
 lattice_velocity = 0.02
 end_time = 1.0
-[lattice]
-velocity_set = "D3Q27"
-[boundary]
-x_min = "periodic"
-x_max = "periodic"
-y_min = "periodic"
-y_max = "periodic"
-z_min = "periodic"
-z_max = "periodic"
-[body]
+)" + leap::tests::kPeriodicD3Q27 + R"([body]
 density = 1140.0
 position = [0.012, 0.012, 0.012]
 )" + body;
