@@ -31,7 +31,9 @@ else()
   set(LEAP_ARCH_FLAGS "-O3 (portable x86-64)")
 endif()
 if(LEAP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  # -g1: line tables for the sanitizers' stack traces, without the variable tracking of full -g,
+  # which took most of the sanitizer build's time on the large kernel templates.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -35,7 +35,7 @@ ensure_packages() {
 build() {
   ensure_packages
   # shellcheck disable=SC2086
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${LEAP_CMAKE_ARGS:-} >/dev/null
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DLEAP_WERROR=OFF ${LEAP_CMAKE_ARGS:-} >/dev/null
   cmake --build build -j "${LEAP_JOBS:-$(nproc)}"
 }
 
@@ -53,10 +53,10 @@ case "$cmd" in
     ctest --test-dir build --output-on-failure
     # Development checks: warnings are errors here (never in a user's build), in the native variant
     # (-march=native, with AVX-512 where the CPU has it) and in the sanitizer build.
-    echo "make.sh: the native build (-march=native, warnings as errors) in build-native/"
+    echo "make.sh: the native build (-march=native, warnings as errors) in build-native-check/"
     # shellcheck disable=SC2086
-    cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
-    cmake --build build-native -j "${LEAP_JOBS:-$(nproc)}" --target leap
+    cmake -S . -B build-native-check -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake --build build-native-check -j "${LEAP_JOBS:-$(nproc)}" --target leap
     echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, warnings as errors)"
     # shellcheck disable=SC2086
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
@@ -70,7 +70,7 @@ case "$cmd" in
     # Benchmarks measure this machine: build for its CPU (-march=native) in build-native/.
     ensure_packages
     # shellcheck disable=SC2086
-    cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=OFF ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-native -j "${LEAP_JOBS:-$(nproc)}" --target leap
     exec build-native/leap bench "$@" ;;
   *)

@@ -29,15 +29,12 @@ void ImmersedBody::update() {
 
 Placement ImmersedBody::placement() const { return {dyn_->state().x, dyn_->state().q, c0_}; }
 
-double ImmersedBody::signed_distance(const Vec3& x) const {
-  const RigidBodyState& s = dyn_->state();
-  return kin_->signed_distance(s.q.conjugate() * (x - s.x) + c0_);
-}
+double ImmersedBody::signed_distance(const Vec3& x) const { return kin_->signed_distance(placement().to_body(x)); }
 
 Vec3 ImmersedBody::velocity_at(const Vec3& x) const {
   if (!kin_->deforms()) return motion_.at(x);
-  const RigidBodyState& s = dyn_->state();
-  return motion_.at(x) + s.q * kin_->deformation_velocity(s.q.conjugate() * (x - s.x) + c0_);
+  const Placement p = placement();
+  return motion_.at(x) + p.q * kin_->deformation_velocity(p.to_body(x));
 }
 
 Aabb ImmersedBody::world_bounds() const {

@@ -22,7 +22,6 @@ class ImmersedBody {
                double t0, const Vec3& gravity, const RigidBodyOptions& options = {});
 
   const Kinematics& kinematics() const { return *kin_; }
-  const MassProperties& unit_mass_properties() const { return mass_; }  // at unit density, body frame, at the last set_time
   double density() const { return density_; }
   double volume() const { return mass_.volume; }
   double contact_angle() const { return theta_; }
@@ -38,7 +37,6 @@ class ImmersedBody {
   Placement placement() const;
   double signed_distance(const Vec3& x) const;  // m, world point
   Vec3 velocity_at(const Vec3& x) const;        // m/s, world point: rigid plus deformation part
-  const RigidMotion& rigid_motion() const { return motion_; }
   Aabb world_bounds() const;
 
  private:

@@ -3,7 +3,9 @@
 // everything that reads it. A Kinematics gives, in the body frame and at the time of its last
 // set_time(t):
 //   - the signed distance (negative inside), which may change every step (a mesh whose vertices
-//     move refits its bounding-volume tree: MeshShape::set_vertices);
+//     move refits its bounding-volume tree: MeshShape::set_vertices). It must be a distance, with
+//     gradient of norm at most 1 (1-Lipschitz), not just any implicit function: the map skips and
+//     fills whole bricks of cells on that bound (body/coupling.cpp);
 //   - the deformation part of the velocity of the body's material at any point (zero for a rigid
 //     body); the rigid part U + Omega x r comes from the Newton-Euler state (RigidMotion);
 //   - the mass properties at unit density and the rate of change of the inertia tensor, which the
@@ -29,7 +31,6 @@ struct Placement {
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   Vec3 c0 = Vec3::Zero();
   Vec3 to_body(const Vec3& world) const { return q.conjugate() * (world - x) + c0; }
-  Vec3 to_world(const Vec3& s) const { return x + q * (s - c0); }
 };
 
 // The rigid part of the material velocity: U + Omega x (p - x_G), world frame, m/s.

@@ -156,6 +156,8 @@ bool RigidBody::run_actions(const std::vector<EventHit>& hits) {
 }
 
 void RigidBody::add_event(const EventSpec& e) {
+  // CVODE's root functions are fixed while it integrates (reset below).
+  if (advancing_) throw std::logic_error("rigid body: an event action cannot add events");
   if (e.axis < 0 || e.axis > 2) throw std::invalid_argument("rigid body: event axis must be 0, 1 or 2");
   events_.push_back(e);
   cvode_.reset();  // root functions are set when CVODE is created
@@ -303,11 +305,19 @@ std::vector<EventHit> RigidBody::advance(double dt, const LoadFn& loads) {
       if (!actions_.empty()) {
         // The actions see the body at the root time; the integration restarts from there.
         state_ = unpack(N_VGetArrayPointer(c.y));
+        state_.q.normalize();
         if (deforming_) J_ += (t - t_) * J_rate_;
         t_ = t;
-        if (run_actions(now)) {
+        advancing_ = true;
+        const bool ran = run_actions(now);
+        advancing_ = false;
+        if (ran) {
+          long n = 0;
+          CVodeGetNumSteps(c.mem, &n);  // the re-init restarts CVODE's count
+          steps_ += n;
           pack(state_, N_VGetArrayPointer(c.y));
           check(CVodeReInit(c.mem, t_, c.y), "CVodeReInit");
+          check(CVodeSetStopTime(c.mem, t_end), "CVodeSetStopTime");
         }
       }
       if (t < t_end) continue;

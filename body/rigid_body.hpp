@@ -84,7 +84,8 @@ class RigidBody {
   void set_rotation(int axis, Dof dof, VelocityFn fn = nullptr);
   void add_event(const EventSpec& e);
   // Registers an action on the event of that name (one that add_event added, or will add); actions
-  // run in the order they were registered.
+  // run in the order they were registered, and may change degrees of freedom and the inertia but
+  // not add events.
   void on_event(const std::string& name, EventAction action);
   // Takes effect at the next advance(): J_b(t) = inertia_body + (t - time()) rate over it.
   void set_inertia(const Eigen::Matrix3d& inertia_body, const Eigen::Matrix3d& rate = Eigen::Matrix3d::Zero());
@@ -126,6 +127,7 @@ class RigidBody {
   std::array<VelocityFn, 3> trans_fn_{}, rot_fn_{};
   std::vector<EventSpec> events_;
   std::vector<std::pair<std::string, EventAction>> actions_;
+  bool advancing_ = false;  // inside an event action
   std::unique_ptr<Cvode> cvode_;
   long steps_ = 0;
 };

@@ -92,6 +92,8 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
   const bool deforms = b.kinematics().deforms();
   const body::Placement pl = b.placement();
   const body::Grid g = body_grid(c, u);
+  // The material velocity of ImmersedBody::velocity_at, with the rigid part from the imposed or the
+  // initial velocities (the dynamics' own velocity() is P / m, which need not round back to them).
   for (int z = 0; z < c.cells[2]; ++z)
     for (int y = 0; y < c.cells[1]; ++y)
       for (int x = 0; x < c.cells[0]; ++x) {

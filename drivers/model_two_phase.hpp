@@ -62,8 +62,7 @@ class TwoPhaseModel final : public Model {
     }
     solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
     if (c.body) {
-      grid_ = body_grid(c, u);
-      coupling_ = std::make_unique<body::Coupling>(*body_, grid_, coupling_options(c, u), fluid_);
+      coupling_ = std::make_unique<body::Coupling>(*body_, body_grid(c, u), coupling_options(c, u), fluid_);
       output_ = std::make_unique<BodyOutput>(*c.body);
     }
     one_fluid_ = tp.one_fluid;
@@ -79,7 +78,7 @@ class TwoPhaseModel final : public Model {
     const body::Loads loads = coupling_->load(fluid_);  // 4. load: forcing reaction and internal fluid (or surface pressure)
     const auto hits = coupling_->advance(loads);       // 5. Newton-Euler over [t^n, t^n+1] (CVODE; events and their actions)
     output_->record(loads, hits, body_->dynamics().mass());
-    if (failure_.empty()) failure_ = body_outside_domain(*body_, grid_);
+    if (failure_.empty()) failure_ = body_outside_domain(*body_, coupling_->grid());
   }
   void open_outputs(const std::filesystem::path& dir) override {
     if (output_) output_->open(dir);
@@ -209,7 +208,6 @@ class TwoPhaseModel final : public Model {
   Solver solver_;
   SolverAccess<Solver> fluid_;
   std::unique_ptr<body::ImmersedBody> body_;
-  body::Grid grid_;
   std::unique_ptr<body::Coupling> coupling_;
   std::unique_ptr<BodyOutput> output_;
   std::string failure_;
