@@ -31,6 +31,7 @@ add_library(leap_drivers
   body_case.cpp
   case_spec.cpp
   diagnostics.cpp
+  memory.cpp
   mesh_info.cpp
   model.cpp
   output.cpp

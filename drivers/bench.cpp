@@ -150,13 +150,14 @@ std::unique_ptr<Model> sphere_entry_case(const std::string& lattice, const std::
   return make_model(c, derive_conversion(c));
 }
 
-// Bytes per cell update of the coupled step: h (D3Q15) and g populations read and written once,
-// plus the double fields each pass touches once (phi written and read 3 times, normals written and
-// read, velocity read twice and written once, ln rho written and read): 21 doubles.
+// The byte bound of the coupled step (docs/performance.md): the least a step must move per cell,
+// h (D3Q15) and g populations read and written once, plus the fields that persist between steps,
+// phi (read and written) and the velocity (3 doubles read and written). What the passes move today
+// is more (the phi update reads h again); this is the bound the kernels are measured against.
 double two_phase_bytes(const std::string& lattice, const std::string& precision) {
   const int qg = lattice == "D3Q19" ? 19 : 27;
   const int real = precision == "float" ? 4 : 8;
-  return 2.0 * (15 + qg) * real + 21 * 8;
+  return 2.0 * (15 + qg) * real + 2 * 8 + 2 * 3 * 8;
 }
 
 // The result rows: JSON objects (--json) or table lines.
@@ -165,7 +166,7 @@ struct Rows {
   std::map<int, double>& stream;
   std::vector<std::string> json;
   void emit(const std::string& model, const std::string& lat, const std::string& prec, const std::string& col, int size, int t,
-            long steps, double el, double bpc) {
+            long steps, double el, double bpc, const std::vector<std::pair<std::string, double>>& passes = {}) {
     const double cells = double(size) * size * size;
     const double mlups = cells * double(steps) / el / 1e6;
     const double gbs = mlups * 1e6 * bpc / 1e9;
@@ -174,13 +175,24 @@ struct Rows {
       json.push_back(fmt::format(
           "{{\"model\": \"{}\", \"lattice\": \"{}\", \"precision\": \"{}\", \"collision\": \"{}\", \"threads\": {}, "
           "\"cells\": {}, \"size\": {}, \"mlups\": {:.3f}, \"bytes_per_cell\": {}, \"gbs\": {:.3f}, \"stream_gbs\": {:.3f}, "
-          "\"stream_fraction\": {:.4f}, \"steps\": {}, \"compiled\": \"{}\"}}",
-          model, lat, prec, col, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS));
+          "\"stream_fraction\": {:.4f}, \"steps\": {}, \"compiled\": \"{}\"{}}}",
+          model, lat, prec, col, t, long(cells), size, mlups, long(bpc), gbs, stream[t], frac, steps, LEAP_ARCH_FLAGS,
+          pass_json(passes)));
     } else {
       std::cout << fmt::format("{:>12} {:>11} {:>6} {:>4}^3 {:>15} {:>7} {:>9.1f} {:>8} {:>10.2f} {:>7.0f}% {:>7}\n", model, lat,
                                prec, size, col, t, mlups, long(bpc), gbs, 100 * frac, steps)
                 << std::flush;
+      for (const auto& [name, sec] : passes)
+        std::cout << fmt::format("{:>14}{:<30} {:8.2f} ms per step ({:.0f} ns per cell)\n", "", name, 1e3 * sec,
+                                 1e9 * sec / cells);
     }
+  }
+  static std::string pass_json(const std::vector<std::pair<std::string, double>>& passes) {
+    if (passes.empty()) return "";
+    std::string s = ", \"pass_seconds_per_step\": {";
+    for (std::size_t k = 0; k < passes.size(); ++k)
+      s += fmt::format("{}\"{}\": {:.6f}", k ? ", " : "", passes[k].first, passes[k].second);
+    return s + "}";
   }
 };
 
@@ -223,9 +235,10 @@ void bench_two_phase(const BenchOptions& o, Rows& rows) {
           auto model = two_phase_box(size, lat, prec, les);
           for (int t : o.threads) {
             omp_set_num_threads(t);
+            model->enable_pass_times();  // (re)starts the per-pass clocks
             const auto [steps, el] = time_steps([&] { model->step(); }, o.min_time);
             rows.emit("two-phase", "D3Q15+" + lat, prec, les == "none" ? "cm" : "cm+vreman", size, t, steps, el,
-                 two_phase_bytes(lat, prec));
+                 two_phase_bytes(lat, prec), model->pass_seconds_per_step());
           }
         }
 }

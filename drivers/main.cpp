@@ -1,5 +1,6 @@
 // The `leap` command: run, check and benchmark case directories; inspect meshes.
 #include <CLI/CLI.hpp>
+#include <malloc.h>
 #include <iostream>
 
 #include "bench.hpp"
@@ -8,6 +9,11 @@
 #include "toml_reader.hpp"
 
 int main(int argc, char** argv) {
+  // Large blocks always from mmap, so that the set-up's temporary fields go back to the system when
+  // freed. glibc's default raises its mmap threshold to the size of each freed block (up to 32 MiB),
+  // after which the next field-sized temporaries came from the heap and stayed resident: 140 B/cell
+  // more than the solver's arrays (sphere entry, 2.56M cells, measured).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   CLI::App app{"LEAP: lattice-Boltzmann engine for free-surface fluid-structure interaction"};
   app.require_subcommand(1);
 

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "case_spec.hpp"
 #include "lbm/single_phase.hpp"
@@ -40,6 +42,10 @@ class Model {
   virtual std::optional<BodyReference> body_reference() const { return std::nullopt; }
   // A blow-up the model detected itself (a body leaving the domain), or "".
   virtual std::string failure() const { return ""; }
+  // Per-pass wall times of the step (leap bench): enable (or restart), step, then read (name,
+  // seconds per step); empty where the model does not time its passes.
+  virtual void enable_pass_times() {}
+  virtual std::vector<std::pair<std::string, double>> pass_seconds_per_step() const { return {}; }
 };
 
 // The physics a case runs. A case with one fluid ([fluid]) and a [body] runs the two-phase kernel

@@ -133,6 +133,15 @@ class TwoPhaseModel final : public Model {
   }
 
   std::size_t cells() const override { return solver_.block().interior_cells(); }
+  void enable_pass_times() override { solver_.enable_pass_times(); }
+  std::vector<std::pair<std::string, double>> pass_seconds_per_step() const override {
+    const auto* t = solver_.pass_times();
+    if (!t || t->steps == 0) return {};
+    const double n = double(t->steps);
+    return {{"phase field collide-stream", t->phase_collide / n},
+            {"phi update", t->phase_update / n},
+            {"hydrodynamics collide-stream", t->hydrodynamics / n}};
+  }
   std::string description() const override { return one_fluid_ ? "one-fluid (two-phase kernel, phi = 1)" : "two-phase"; }
   std::string start_note() const override {
     const auto& r = solver_.capillary_start();

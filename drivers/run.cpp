@@ -1,5 +1,6 @@
 #include "run.hpp"
 
+
 #include <omp.h>
 
 #include <chrono>
@@ -13,6 +14,7 @@
 #include "diagnostics.hpp"
 #include "run_diagnostics.hpp"
 #include "lbm/single_phase.hpp"
+#include "memory.hpp"
 #include "model.hpp"
 #include "output.hpp"
 #include "toml_reader.hpp"
@@ -165,6 +167,9 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   if (!r.message.empty()) log.print("error       " + r.message + "\n");
   log.print(fmt::format("done        {} steps, t = {:.6g} s, wall {:.2f} s, {:.2f} MLUPS (solver), status {}\n", n,
                         n * u.dt, r.wall, r.mlups, r.status));
+  const double rss = double(resident_bytes()), peak = double(peak_resident_bytes()), cells = double(model->cells());
+  log.print(fmt::format("memory      resident {:.3g} GB = {:.0f} B/cell (estimate {:.0f}); peak {:.0f} B/cell (set-up included)\n",
+                        rss / 1e9, rss / cells, storage_per_cell(c).bytes_per_cell, peak / cells));
   write_summary(out, c, conv, *model, r, final_json(c, d0, last), pinch);
   return r.status == "completed" ? 0 : 3;
 }

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "lbm/wall_floor.hpp"
+#include "memory.hpp"
 #include "model.hpp"
 #include "toml_reader.hpp"
 
@@ -162,6 +163,12 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
   s += fmt::format("grid        {} x {} x {} cells, dx = {:.6g} m, lattice {}, collision {}, {}\n", c.cells[0], c.cells[1],
                    c.cells[2], u.dx, lbm::lattice_name(c.lattice), lbm::collision_name(c.collision),
                    lbm::precision_name(c.precision));
+  {
+    const StorageEstimate m = storage_per_cell(c);
+    const double cells = double(c.cells[0]) * c.cells[1] * c.cells[2];
+    s += fmt::format("storage     {} populations: {:.0f} B/cell ({}), {:.3g} GB for {:.4g} cells\n",
+                     lbm::precision_name(c.precision), m.bytes_per_cell, m.breakdown, m.bytes_per_cell * cells / 1e9, cells);
+  }
   s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
                    std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);
   s += fmt::format("{} rho = {:.6g} kg/m^3, nu = {:.6g} m^2/s -> nu_lat = {:.6g}, tau = {:.6f}, omega = {:.6f}\n",

@@ -55,7 +55,7 @@ class AllenCahn {
  public:
   AllenCahn(const lbm::Block& b, const lbm::Faces& faces, const PhaseFieldParams& p)
       : block_(b), params_(p), h_(b), links_(make_links(b, faces, p)), ghosts_(make_ghost_map(b, faces, p)),
-        off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)), phi_(b.padded_cells(), 0.0), normal_(3 * b.padded_cells(), 0.0) {}
+        off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)), phi_(b.padded_cells(), 0.0) {}
 
   const lbm::Block& block() const { return block_; }
   // phi on the padded block (ghost values are boundary images).
@@ -75,13 +75,41 @@ class AllenCahn {
     fill_ghosts();
   }
 
-  // One step with the velocity (lattice units) on the padded block, component a at [a * cells + n].
+  // One step with the velocity (lattice units) on the padded block, component a at [a * cells + n]:
+  // the collide-stream, then phi from the streamed populations.
   void step(const std::vector<double>& velocity) {
-    compute_normals();
-    const double omega = 1.0 / (0.5 + 3.0 * params_.mobility);
-    const Collide op{phi_.data(), normal_.data(), velocity.data(), block_.padded_cells(), omega, 4.0 / params_.width};
-    lbm::collide_stream<D, T>(h_, links_, op);
+    collide_stream(velocity);
     update_phi();
+  }
+  void collide_stream(const std::vector<double>& velocity) {
+    const double omega = 1.0 / (0.5 + 3.0 * params_.mobility);
+    const Collide op{phi_.data(), velocity.data(), block_.padded_cells(), off27_, omega, 4.0 / params_.width};
+    lbm::collide_stream<D, T>(h_, links_, op);
+  }
+  // phi = sum of the incoming h (interior), ghosts, wetting values.
+  void update_phi() {
+    const lbm::Block& b = block_;
+    lbm::prepare_incoming(h_, links_);
+    // Per direction the slot and offset that incoming() reads, so the loop has no branch.
+    std::array<const T*, D::Q> src;
+    for (int i = 0; i < D::Q; ++i)
+      src[std::size_t(i)] = h_.odd_next() ? h_.data() + std::size_t(D::opp[i]) * h_.stride() - b.offset(D::c[i])
+                                          : h_.data() + std::size_t(i) * h_.stride();
+    double* const phi = phi_.data();
+    // Whole planes as one index range (x ghost cells included, refilled by fill_ghosts below).
+#pragma omp parallel for schedule(static)
+    for (int z = 0; z < b.nz; ++z) {
+      const std::array<const T*, D::Q> r = src;
+      const std::ptrdiff_t first = std::ptrdiff_t(b.index(0, 0, z)), last = std::ptrdiff_t(b.index(b.nx - 1, b.ny - 1, z)) + 1;
+#pragma omp simd
+      for (std::ptrdiff_t n = first; n < last; ++n) {
+        double s = 0;
+        lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) { s += double(r[I][n]); });
+        phi[n] = s;
+      }
+    }
+    fill_ghosts();
+    apply_solid_ghosts();
   }
 
   // sum of phi over the interior: conserved to round-off in closed and periodic boxes. Solid cells
@@ -132,16 +160,36 @@ class AllenCahn {
 
  private:
   struct Collide {
-    const double *phi, *normal, *u;
+    const double *phi, *u;
     std::size_t cells;
+    std::array<std::ptrdiff_t, 27> off;  // D3Q27 neighbour offsets of the normal's stencil
     double omega, four_over_w;
+
+    // n = grad(phi)/|grad(phi)| with the isotropic D3Q27 stencil grad = 3 sum w_i c_i phi(x + c_i),
+    // computed here rather than stored by a pass of its own (phi's planes are in cache).
+    [[gnu::always_inline]] inline void normal(std::size_t c, double& nx, double& ny, double& nz) const {
+      using S = lbm::D3Q27;
+      double g[3] = {0, 0, 0};
+      lbm::static_for<S::Q>([&](auto I) __attribute__((always_inline)) {
+        constexpr int i = I;
+        lbm::accumulate_gradient<S, i>(g, phi[std::size_t(std::ptrdiff_t(c) + off[i])]);
+      });
+      const double mag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+      // DESIGN 2: guard |grad phi| < 1e-8; both sides computed and selected (vectorizes).
+      const double inv = mag > 1e-8 ? 1.0 / std::max(mag, 1e-8) : 0.0;
+      nx = g[0] * inv;
+      ny = g[1] * inv;
+      nz = g[2] * inv;
+    }
+
     [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&h)[D::Q], std::size_t n) const {
       // phi = sum h of this cell, the same sum in the same order as update_phi(), so bitwise the
       // stored phi except in solid cells, whose stored phi is the wetting value (set_solid_ghosts).
       double ph = 0;
       lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) { ph += double(h[I]); });
       const double ux = u[n], uy = u[cells + n], uz = u[2 * cells + n];
-      const double nx = normal[n], ny = normal[cells + n], nz = normal[2 * cells + n];
+      double nx, ny, nz;
+      normal(n, nx, ny, nz);
       const double src = four_over_w * ph * (1.0 - ph);
       const double usq = 1.5 * (ux * ux + uy * uy + uz * uz);
       double heq[D::Q], F[D::Q], jx = 0, jy = 0, jz = 0;
@@ -169,22 +217,6 @@ class AllenCahn {
     for (int k = 0; k < 6; ++k)
       for (double& v : faces[std::size_t(k)].velocity) v *= p.face_phase[std::size_t(k)];
     return lbm::make_boundary_links<D>(b, faces);
-  }
-
-  void update_phi() {
-    const lbm::Block& b = block_;
-    lbm::prepare_incoming(h_, links_);
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int z = 0; z < b.nz; ++z)
-      for (int y = 0; y < b.ny; ++y)
-        for (int x = 0; x < b.nx; ++x) {
-          const std::size_t n = b.index(x, y, z);
-          double s = 0;
-          lbm::static_for<D::Q>([&](auto I) __attribute__((always_inline)) { s += double(lbm::incoming(h_, I, n)); });
-          phi_[n] = s;
-        }
-    fill_ghosts();
-    apply_solid_ghosts();
   }
 
   void apply_solid_ghosts() {
@@ -238,34 +270,13 @@ class AllenCahn {
     }
   }
 
-  // n = grad(phi)/|grad(phi)| with the isotropic D3Q27 stencil grad = 3 sum w_i c_i phi(x + c_i).
-  void compute_normals() {
-    using S = lbm::D3Q27;
-    const lbm::Block& b = block_;
-    const std::size_t cells = b.padded_cells();
-#pragma omp parallel for collapse(2) schedule(static)
-    for (int z = 0; z < b.nz; ++z)
-      for (int y = 0; y < b.ny; ++y)
-        for (int x = 0; x < b.nx; ++x) {
-          const std::size_t c = b.index(x, y, z);
-          double g[3] = {0, 0, 0};
-          lbm::static_for<S::Q>([&](auto I) __attribute__((always_inline)) {
-            constexpr int i = I;
-            lbm::accumulate_gradient<S, i>(g, phi_[std::size_t(std::ptrdiff_t(c) + off27_[i])]);
-          });
-          const double mag = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-          const double inv = mag > 1e-8 ? 1.0 / mag : 0.0;  // DESIGN 2: guard |grad phi| < 1e-8
-          for (int a = 0; a < 3; ++a) normal_[a * cells + c] = g[a] * inv;
-        }
-  }
-
   lbm::Block block_;
   PhaseFieldParams params_;
   lbm::Populations<D, T> h_;
   lbm::BoundaryLinks links_;
   std::vector<Ghost> ghosts_;
   std::array<std::ptrdiff_t, 27> off27_;
-  std::vector<double> phi_, normal_;
+  std::vector<double> phi_;
   std::vector<lbm::SolidSurfaceCell> solid_ghosts_;
   std::vector<double> E_, transported_, probe_;  // per solid ghost: wetting factor, its sum h, the probe's phi
 };

@@ -9,8 +9,10 @@
 // phi is clamped to [0, 1] only where rho, nu and mu_phi are evaluated, never in transport.
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "allen_cahn.hpp"
@@ -155,7 +157,9 @@ class TwoPhase {
         velocity_ghosts_(make_velocity_ghosts(b, faces)), off27_(lbm::neighbour_offsets<lbm::D3Q27>(b)),
         sigma_factor_(lattice_surface_tension_factor(p.phase.width)) {
     for (int a = 0; a < 3; ++a) periodic_[std::size_t(a)] = faces[std::size_t(2 * a)].type == lbm::FaceType::periodic;
-    wall_cells_ = lbm::wall_cell_mask(b, faces);
+    const std::vector<std::uint8_t> mask = lbm::wall_cell_mask(b, faces);
+    for (std::size_t n = 0; n < mask.size(); ++n)
+      if (mask[n]) wall_cells_.push_back(n);
   }
 
   const lbm::Block& block() const { return block_; }
@@ -195,11 +199,20 @@ class TwoPhase {
   }
   // Stage 2 of DESIGN 5: h collide-stream with u^n -> phi^{n+1} (ghosts filled).
   void phase_field_step() {
-    if (params_.transport_phase) phase_.step(u_);
+    if (!params_.transport_phase) return;
+    const auto t0 = Clock::now();
+    phase_.collide_stream(u_);
+    const auto t1 = Clock::now();
+    phase_.update_phi();
+    if (times_) {
+      times_->phase_collide += seconds(t0, t1);
+      times_->phase_update += seconds(t1, Clock::now());
+    }
   }
   // Stage 3: rho, mu_phi, grad(phi) from phi^{n+1}; forces (with the body forcing); g collide-stream;
   // u^{n+1} for the next phase-field step.
   void hydrodynamics_step() {
+    const auto t0 = Clock::now();
     switch (params_.les) {
       case lbm::LesModel::none: hydrodynamics<lbm::LesModel::none>(); break;
       case lbm::LesModel::vreman: hydrodynamics<lbm::LesModel::vreman>(); break;
@@ -207,10 +220,25 @@ class TwoPhase {
     }
     u_.swap(u_next_);
     // The ghost velocities feed the LES gradients and the probes of a body's ghost cells (a body on
-    // a symmetry plane reads them; without this its probes there read 0).
-    if (params_.les != lbm::LesModel::none || solid_) fill_velocity_ghosts();
+    // a symmetry plane reads them; without this its probes there read 0). Always refilled: the
+    // collide-stream sweep also collides x ghost cells and leaves their velocity meaningless.
+    fill_velocity_ghosts();
+    if (times_) {
+      times_->hydrodynamics += seconds(t0, Clock::now());
+      ++times_->steps;
+    }
     ++steps_;
   }
+
+  // Wall time per pass, summed over the steps since enable_pass_times() (leap bench).
+  struct PassTimes {
+    double phase_collide = 0;  // h collide-stream (with the interface normal)
+    double phase_update = 0;   // phi = sum h, its ghosts and wetting values
+    double hydrodynamics = 0;  // g collide-stream (interface, LES, forces, body forcing), velocity ghosts
+    long steps = 0;
+  };
+  void enable_pass_times() { times_ = std::make_unique<PassTimes>(); }
+  const PassTimes* pass_times() const { return times_.get(); }
 
   // p* = sum g at the current time level on the padded block (interior cells set).
   std::vector<double> pressure_star() {
@@ -268,7 +296,7 @@ class TwoPhase {
   double density_at(std::size_t n) const {
     return params_.density(separate_density_ ? phi_rho_[n] : phase_.phi()[n]);
   }
-  // The capillary start's solve (iterations 0 when there was none).
+  // The capillary start's solve (iterations 0 when there was none; its pressure field is not kept).
   const PoissonResult& capillary_start() const { return capillary_start_; }
 
  private:
@@ -306,6 +334,7 @@ class TwoPhase {
       }
     const double shift = count > 0 ? light / count : 0.0;
     for (std::size_t k = 0; k < N; ++k) pstar[k] += (pc[k] - shift) / (params_.density(phi[k]) * Dg::cs2);
+    std::vector<double>().swap(capillary_start_.p);  // only its iterations and residual are kept (8 B/cell less)
   }
 
   template <lbm::LesModel M>
@@ -328,18 +357,18 @@ class TwoPhase {
         const PhaseFieldInterfaceT<true> iface_body = interface_policy<true>();
         const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterfaceT<true>, lbm::EddyViscosity<M>, lbm::DirectForcing> op{
             iface_body, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
-            wall_cells_.empty() ? nullptr : wall_cells_.data(), p.wall_tau_floor / 3.0};
+            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
         lbm::collide_stream<Dg, T>(g_, links_, op);
       } else {  // phi_rho would equal phi: the kernel without the second stencil (the same numbers)
         const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>, lbm::DirectForcing> op{
             iface, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
-            wall_cells_.empty() ? nullptr : wall_cells_.data(), p.wall_tau_floor / 3.0};
+            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
         lbm::collide_stream<Dg, T>(g_, links_, op);
       }
     } else {
       const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>> op{
           iface, les, {}, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
-          wall_cells_.empty() ? nullptr : wall_cells_.data(), p.wall_tau_floor / 3.0};
+          wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
       lbm::collide_stream<Dg, T>(g_, links_, op);
     }
   }
@@ -398,7 +427,7 @@ class TwoPhase {
   lbm::Populations<Dg, T> g_;
   lbm::BoundaryLinks links_;
   std::vector<double> u_, u_next_;
-  std::vector<std::uint8_t> wall_cells_;  // lbm/wall_floor.hpp: 1 next to a wall; empty unless two walls meet
+  std::vector<std::size_t> wall_cells_;  // lbm/wall_floor.hpp: the cells next to a wall, increasing; none unless two walls meet
   std::vector<double> phi_rho_;  // with a body: phi_for_density (PhaseFieldInterfaceT), if separate_density_
   bool separate_density_ = false;  // phi_rho_ differs from phi (update_density_phase)
   std::vector<VelocityGhost> velocity_ghosts_;
@@ -408,6 +437,9 @@ class TwoPhase {
   PoissonResult capillary_start_;
   lbm::SolidField* solid_ = nullptr;
   long steps_ = 0;
+  std::unique_ptr<PassTimes> times_;
+  using Clock = std::chrono::steady_clock;
+  static double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 };
 
 }  // namespace leap::freesurface

@@ -22,6 +22,8 @@
 // Later, MPI replaces the periodic links between blocks with messages; nothing else changes.
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -48,14 +50,33 @@ struct Link {
   double add;
 };
 
+// The links of one pass, stored compactly: 32-bit flat indices and the added term only where a
+// link has one (moving walls). As 24-byte Links they took 37 B per cell of a walled 80 x 400 x 80
+// box, a tenth of its float storage (measured).
+struct LinkList {
+  std::vector<std::uint32_t> target, source;
+  std::vector<double> add;  // empty while every add is 0
+  std::size_t size() const { return target.size(); }
+  void push_back(const Link& l) {
+    if (l.add != 0 && add.empty()) add.assign(target.size(), 0.0);
+    target.push_back(std::uint32_t(l.target));
+    source.push_back(std::uint32_t(l.source));
+    if (!add.empty()) add.push_back(l.add);
+  }
+};
+
 struct BoundaryLinks {
-  std::vector<Link> pre_odd, post_odd;
+  LinkList pre_odd, post_odd;
 };
 
 template <class D>
 BoundaryLinks make_boundary_links(const Block& b, const Faces& faces) {
   BoundaryLinks links;
   const std::size_t N = b.padded_cells();
+  if (std::uint64_t(D::Q) * N > std::uint64_t(UINT32_MAX))
+    throw std::length_error("a block of " + std::to_string(N) + " cells is too large for one " + std::string(D::name) +
+                            " population array with 32-bit boundary links (at most " +
+                            std::to_string(std::uint64_t(UINT32_MAX) / D::Q) + " cells per block)");
   const auto n = b.extent();
   auto flat = [&](int slot, const std::array<int, 3>& p) {
     return std::size_t(slot) * N + b.index(p[0], p[1], p[2]);

@@ -27,8 +27,11 @@ enum class LesModel { none, vreman, smagorinsky };
     }
   const double B = b[0][0] * b[1][1] - b[0][1] * b[0][1] + b[0][0] * b[2][2] - b[0][2] * b[0][2] +
                    b[1][1] * b[2][2] - b[1][2] * b[1][2];
-  // B >= 0 analytically (sum of squared 2x2 minors); max() absorbs round-off, the guard a zero gradient.
-  return aa > 1e-30 ? c * std::sqrt(std::max(B, 0.0) / aa) : 0.0;
+  // B >= 0 analytically (sum of squared 2x2 minors); max() absorbs round-off, the guard a zero
+  // gradient. Computed on both sides and selected, so that the cell loop stays vectorized (a
+  // division under a branch is not if-converted).
+  const double nu_t = c * std::sqrt(std::max(B, 0.0) / std::max(aa, 1e-30));
+  return aa > 1e-30 ? nu_t : 0.0;
 }
 
 [[gnu::always_inline]] inline double smagorinsky_viscosity(const double (&a)[3][3], double cs) {

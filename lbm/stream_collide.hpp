@@ -2,7 +2,8 @@
 // The fused collide-stream kernel: one pass over memory per time step, in place (AA pattern,
 // see populations.hpp), with boundary links applied around odd steps (boundary.hpp).
 // Cells are independent within a step (the only slots a cell writes are the ones it read), so
-// the x loop is a SIMD loop and results do not depend on the thread count.
+// the cell loop is a SIMD loop and results do not depend on the thread count.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -14,12 +15,20 @@ namespace leap::lbm {
 
 // Below this many cells (or links) a loop runs on one thread: fork/join costs more than it saves.
 inline constexpr std::ptrdiff_t kParallelMinimum = 4096;
+// Rows per work unit of the collide-stream sweep (below).
+inline constexpr int kRowsPerRun = 16;
+// Cells per chunk of a kernel with prepared per-cell data (a multiple of the SIMD width).
+inline constexpr std::size_t kChunk = 128;
 
 template <class T>
-inline void apply_links(T* a, const std::vector<Link>& links) {
+inline void apply_links(T* a, const LinkList& links) {
   const std::ptrdiff_t n = std::ptrdiff_t(links.size());
+  const std::uint32_t* const t = links.target.data();
+  const std::uint32_t* const s = links.source.data();
+  const double* const add = links.add.empty() ? nullptr : links.add.data();
+  // + 0 where no link adds anything: the same numbers as with the add stored (-0 becomes +0).
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
-  for (std::ptrdiff_t k = 0; k < n; ++k) a[links[k].target] = a[links[k].source] + T(links[k].add);
+  for (std::ptrdiff_t k = 0; k < n; ++k) a[t[k]] = a[s[k]] + T(add ? add[k] : 0.0);
 }
 
 // The population f_i arriving at cell n at the current time level. After an odd step it is in
@@ -57,17 +66,50 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
   }
   const int nx = b.nx, ny = b.ny, nz = b.nz;
   const bool parallel = std::ptrdiff_t(b.interior_cells()) > kParallelMinimum;
+  // Work units: runs of kRowsPerRun rows of one plane, each swept as one contiguous index range
+  // from (0, y0) to (nx - 1, y1 - 1). The x ghost cells between the rows of a run are collided too
+  // (harmless, below), so that the SIMD loop is long: per row, the loop's alignment peel and its
+  // remainder run scalar, and for 128-cell rows those few cells took a third of the D3Q27
+  // two-phase kernel's time (measured). Why a ghost cell's collision changes nothing: in an even
+  // step it rewrites only its own slots; in an odd step it reads slots only it reads and writes
+  // slots of its neighbours that only it writes, and those of interior cells are exactly the ones
+  // the post-odd links overwrite (every population entering the interior from a ghost cell has a
+  // link). Its per-cell outputs (velocity, force density) land in ghost entries that their owners
+  // refill or never read. The first and last cell of the block are never ghosts of a run, so every
+  // read and write stays inside the padded arrays.
+  const int runs_per_plane = (ny + kRowsPerRun - 1) / kRowsPerRun;
+  const int units = nz * runs_per_plane;
 #pragma omp parallel if (parallel)
   {
     // Thread-local copies indexed by constants only, so they live in registers.
     const std::array<T*, D::Q> r = rd, w = wr;
     const Collision op = collide;
-#pragma omp for collapse(2) schedule(static)
-    for (int z = 0; z < nz; ++z)
-      for (int y = 0; y < ny; ++y) {
-        const std::ptrdiff_t row = std::ptrdiff_t(b.index(0, y, z));
+#pragma omp for schedule(static)
+    for (int u = 0; u < units; ++u) {
+      const int z = u / runs_per_plane, y0 = (u % runs_per_plane) * kRowsPerRun, y1 = std::min(ny, y0 + kRowsPerRun);
+      const std::ptrdiff_t first = std::ptrdiff_t(b.index(0, y0, z)), last = std::ptrdiff_t(b.index(nx - 1, y1 - 1, z)) + 1;
+      if constexpr (requires { Collision::kPrepared; }) {
+        // Two loops per chunk: the population-independent per-cell data into an L1-resident
+        // buffer (Collision::prepare), then the collision reading it back.
+        constexpr std::size_t M = std::size_t(Collision::kPrepared);
+        alignas(64) double buf[M * kChunk];
+        for (std::ptrdiff_t x0 = first; x0 < last; x0 += std::ptrdiff_t(kChunk)) {
+          const std::ptrdiff_t x1 = std::min(last, x0 + std::ptrdiff_t(kChunk));
+          double* const cb = buf - x0;
 #pragma omp simd
-        for (std::ptrdiff_t x = row; x < row + nx; ++x) {
+          for (std::ptrdiff_t x = x0; x < x1; ++x) op.prepare(std::size_t(x), cb + x, kChunk);
+          op.finish_prepare(std::size_t(x0), std::size_t(x1), cb, kChunk);
+#pragma omp simd
+          for (std::ptrdiff_t x = x0; x < x1; ++x) {
+            T f[D::Q];
+            static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = r[I][x]; });
+            op(f, std::size_t(x), cb + x, kChunk);
+            static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
+          }
+        }
+      } else {
+#pragma omp simd
+        for (std::ptrdiff_t x = first; x < last; ++x) {
           T f[D::Q];
           static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = r[I][x]; });
           if constexpr (requires { op(f, std::size_t(x)); }) op(f, std::size_t(x));  // per-cell data
@@ -75,6 +117,7 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
           static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
         }
       }
+    }
   }
   if (odd) apply_links(a, links.post_odd);
   pop.flip();

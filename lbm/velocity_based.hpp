@@ -35,7 +35,7 @@
 // iterations, the direct forcing a_b = B (u_s - u*), u* = j + a, joins the acceleration, and
 // rho a_b is stored as the force density on the fluid.
 // Walls (wall_floor.hpp): where two bounce-back walls meet, the cells next to the walls take
-// nu >= wall_nu (tau - 1/2 >= 0.03); the owner passes the cells (null: no floor).
+// nu >= wall_nu (tau - 1/2 >= 0.03); the owner lists the cells (none: no floor).
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -68,12 +68,53 @@ struct VelocityBasedCollision {
   std::array<double, 3> gravity{0, 0, 0};     // acceleration, lattice units (force rho g)
   std::array<double, 3> force_density{0, 0, 0};  // uniform force per volume (a driving pressure gradient)
   double omega_bulk = 1.0;
-  // The wall floor (wall_floor.hpp): nu >= wall_nu in the cells where wall_cells is 1 (none if null).
-  const std::uint8_t* wall_cells = nullptr;
+  // The wall floor (wall_floor.hpp): nu >= wall_nu in the wall_count cells wall_cells (padded
+  // indices, increasing), applied after the prepare loop (finish_prepare): a byte mask read in the
+  // loop made GCC vectorize it 64 cells wide, its double temporaries spilled to the stack (1.6 kB of
+  // stack loads per cell, counted in the disassembly).
+  const std::size_t* wall_cells = nullptr;
+  std::size_t wall_count = 0;
   double wall_nu = 0.0;
 
-  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&g)[D::Q], std::size_t n) const {
+  // The per-cell quantities that do not depend on the populations (interface, eddy viscosity,
+  // relaxation rates), computed by a loop of their own over a chunk of cells into a small buffer
+  // (stream_collide.hpp): in one loop with the collision, their registers and the 27 populations'
+  // spilled to the stack (two thirds of the kernel's vector instructions were stack moves).
+  // kNu is the viscosity before the wall floor; kVisc = (tau - 1/2) / tau and kOmega = 1 / tau after it.
+  enum : int { kRho, kInvRho, kInvRhoFlux, kGradRho, kForce = kGradRho + 3, kNu = kForce + 3, kVisc, kOmega, kCount };
+  static constexpr int kPrepared = kCount;  // doubles per cell
+  [[gnu::always_inline, gnu::flatten]] inline void prepare(std::size_t n, double* out, std::size_t stride) const {
     const InterfaceCell ic = interface(n);
+    const double nu = ic.nu + turbulence(n);
+    const double tau = 0.5 + 3.0 * nu;
+    out[kNu * stride] = nu;
+    out[kRho * stride] = ic.rho;
+    out[kInvRho * stride] = 1.0 / ic.rho;
+    out[kInvRhoFlux * stride] = 1.0 / ic.rho_flux;
+#pragma GCC unroll 3
+    for (int a = 0; a < 3; ++a) {
+      out[(kGradRho + a) * stride] = ic.grad_rho[a];
+      out[(kForce + a) * stride] = ic.force[a];
+    }
+    out[kVisc * stride] = (tau - 0.5) / tau;
+    out[kOmega * stride] = 1.0 / tau;
+  }
+
+  // The wall floor on the prepared cells [x0, x1) (buffer entry of cell n at cb[n]).
+  void finish_prepare(std::size_t x0, std::size_t x1, double* cb, std::size_t stride) const {
+    const std::size_t* k = std::lower_bound(wall_cells, wall_cells + wall_count, x0);
+    for (; k != wall_cells + wall_count && *k < x1; ++k) {
+      double* out = cb + *k;
+      const double nu = std::max(out[kNu * stride], wall_nu);
+      const double tau = 0.5 + 3.0 * nu;
+      out[kNu * stride] = nu;
+      out[kVisc * stride] = (tau - 0.5) / tau;
+      out[kOmega * stride] = 1.0 / tau;
+    }
+  }
+
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&g)[D::Q], std::size_t n, const double* in,
+                                                              std::size_t stride) const {
     double p, j[3], m2[6];
     raw_moments<D>(g, p, j, m2);
     const double p_in = p;  // f = g - p* w_i below takes the populations' own p*
@@ -88,10 +129,11 @@ struct VelocityBasedCollision {
       for (int a = 0; a < 3; ++a) m2[a] += dp * D::cs2;
     }
     const double P[3][3] = {{m2[0], m2[3], m2[4]}, {m2[3], m2[1], m2[5]}, {m2[4], m2[5], m2[2]}};
-    const double nu = wall_cells ? std::max(ic.nu + turbulence(n), wall_nu * wall_cells[n]) : ic.nu + turbulence(n);
-    const double tau = 0.5 + 3.0 * nu, visc = (tau - 0.5) / tau, cs2 = D::cs2;
+    const double visc = in[kVisc * stride], cs2 = D::cs2;
+    const double grad_rho[3] = {in[kGradRho * stride], in[(kGradRho + 1) * stride], in[(kGradRho + 2) * stride]};
+    const double force[3] = {in[kForce * stride], in[(kForce + 1) * stride], in[(kForce + 2) * stride]};
     double v[3] = {u_in[n], u_in[cells + n], u_in[2 * cells + n]};
-    const double inv_rho = 1.0 / ic.rho, inv_rho_flux = 1.0 / ic.rho_flux;
+    const double inv_rho = in[kInvRho * stride], inv_rho_flux = in[kInvRhoFlux * stride];
     double acc_[3];
 #pragma GCC unroll 2
     for (int it = 0; it < 2; ++it) {
@@ -99,8 +141,8 @@ struct VelocityBasedCollision {
       for (int a = 0; a < 3; ++a) {
         double fmu = 0;
 #pragma GCC unroll 3
-        for (int b = 0; b < 3; ++b) fmu -= (P[a][b] - (a == b ? p * cs2 : 0.0) - v[a] * v[b]) * ic.grad_rho[b];
-        acc_[a] = (ic.force[a] - p * cs2 * ic.grad_rho[a]) * inv_rho + gravity[a] +
+        for (int b = 0; b < 3; ++b) fmu -= (P[a][b] - (a == b ? p * cs2 : 0.0) - v[a] * v[b]) * grad_rho[b];
+        acc_[a] = (force[a] - p * cs2 * grad_rho[a]) * inv_rho + gravity[a] +
                   (visc * fmu + force_density[a]) * inv_rho_flux;
       }
 #pragma GCC unroll 3
@@ -113,13 +155,13 @@ struct VelocityBasedCollision {
         const double ab = b * (solid.velocity[a * solid.cells + n] - (j[a] + acc_[a]));
         acc_[a] += ab;
         v[a] = j[a] + 0.5 * acc_[a];
-        solid.force[a * solid.cells + n] = ic.rho * ab;
+        solid.force[a * solid.cells + n] = in[kRho * stride] * ab;
       }
     }
     double f[D::Q];
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = double(g[I]) - p_in * D::w[I]; });
     const std::array<double, 3> acc{acc_[0], acc_[1], acc_[2]};
-    central_moment_collide<D, double, true>(f, 1.0 / tau, omega_bulk, acc);
+    central_moment_collide<D, double, true>(f, in[kOmega * stride], omega_bulk, acc);
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = T(f[I] + p * D::w[I]); });
     u_out[n] = v[0];
     u_out[cells + n] = v[1];
