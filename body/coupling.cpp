@@ -68,7 +68,7 @@ void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, doub
 void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
   const lbm::Block& b = g.block;
   const std::size_t N = b.padded_cells();
-  if (field.fraction.size() != N) field.resize(N);
+  if (field.fraction.size() != N) field.resize(N, field.sets_pressure);
   const Aabb w = body.world_bounds();
   const double dx = g.units.dx;
   const int n[3] = {b.nx, b.ny, b.nz};
@@ -166,8 +166,7 @@ Coupling::Coupling(ImmersedBody& body, const Grid& grid, const CouplingOptions& 
     : body_(body), grid_(grid), options_(options) {
   for (int a = 0; a < 3; ++a)
     if (options_.mirror[std::size_t(a)]) mirror_factor_ *= 2;
-  field_.resize(grid_.block.padded_cells());
-  field_.sets_pressure = options_.sets_pressure;
+  field_.resize(grid_.block.padded_cells(), options_.sets_pressure);
   body_.update();
   map(fluid);
   fluid.set_solid(&field_);

@@ -39,28 +39,28 @@ class TwoPhaseModel final : public Model {
       : solver_(block(c), lattice_faces(c, v.units), params(c, v)), fluid_(solver_) {
     const TwoPhaseSpec& tp = *c.two_phase;
     const Units& u = v.units;
-    lbm::FlowField f;
-    f.resize(c.cells[0], c.cells[1], c.cells[2]);
-    std::vector<double> phi(f.rho.size()), pstar(f.rho.size(), 0.0);
-    for (int z = 0; z < f.nz; ++z)
-      for (int y = 0; y < f.ny; ++y)
-        for (int x = 0; x < f.nx; ++x) {
-          const std::size_t k = f.index(x, y, z);
-          const std::array<double, 3> pos{c.origin[0] + (x + 0.5) * c.dx, c.origin[1] + (y + 0.5) * c.dx,
-                                          c.origin[2] + (z + 0.5) * c.dx};
-          // Equilibrium profile phi = 1/2 + 1/2 tanh(2 d / W), d in cells (DESIGN 2).
-          const double ph = 0.5 + 0.5 * std::tanh(2.0 * water_distance(tp, pos) / c.dx / tp.width);
-          phi[k] = ph;
-          f.ux[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[0] + (1 - ph) * tp.velocity_light[0]);
-          f.uy[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[1] + (1 - ph) * tp.velocity_light[1]);
-          f.uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
-        }
-    hydrostatic_pressure(c, v, phi, pstar);
-    if (c.body) {
-      body_ = make_body(c);
-      body_initial_velocity(c, u, *body_, f.ux, f.uy, f.uz);
+    if (c.body) body_ = make_body(c);
+    {  // the initial fields, freed before the body's solid field is allocated (peak memory)
+      const int nx = c.cells[0], ny = c.cells[1], nz = c.cells[2];
+      const std::size_t cells = std::size_t(nx) * ny * nz;
+      std::vector<double> phi(cells), pstar(cells, 0.0), ux(cells), uy(cells), uz(cells);
+      for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+          for (int x = 0; x < nx; ++x) {
+            const std::size_t k = lbm::linear_index(x, y, z, nx, ny);
+            const std::array<double, 3> pos{c.origin[0] + (x + 0.5) * c.dx, c.origin[1] + (y + 0.5) * c.dx,
+                                            c.origin[2] + (z + 0.5) * c.dx};
+            // Equilibrium profile phi = 1/2 + 1/2 tanh(2 d / W), d in cells (DESIGN 2).
+            const double ph = 0.5 + 0.5 * std::tanh(2.0 * water_distance(tp, pos) / c.dx / tp.width);
+            phi[k] = ph;
+            ux[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[0] + (1 - ph) * tp.velocity_light[0]);
+            uy[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[1] + (1 - ph) * tp.velocity_light[1]);
+            uz[k] = u.velocity_to_lattice(ph * tp.velocity_heavy[2] + (1 - ph) * tp.velocity_light[2]);
+          }
+      hydrostatic_pressure(c, v, phi, pstar);
+      if (c.body) body_initial_velocity(c, u, *body_, ux, uy, uz);
+      solver_.initialize(phi, ux, uy, uz, pstar);
     }
-    solver_.initialize(phi, f.ux, f.uy, f.uz, pstar);
     if (c.body) {
       coupling_ = std::make_unique<body::Coupling>(*body_, body_grid(c, u), coupling_options(c, u), fluid_);
       output_ = std::make_unique<BodyOutput>(*c.body);
@@ -109,7 +109,7 @@ class TwoPhaseModel final : public Model {
     out.phi.assign(out.rho.size(), 0.0);
     const auto& phi = solver_.phase().phi();
     const auto& u = solver_.velocity();
-    const std::vector<double> p = solver_.pressure();
+    solver_.prepare_read();  // the pressure cell by cell (no field-sized copy)
     const std::size_t cells = b.padded_cells();
     const auto& prm = solver_.params();
     for (int z = 0; z < b.nz; ++z)
@@ -121,7 +121,7 @@ class TwoPhaseModel final : public Model {
           out.ux[k] = u[n];
           out.uy[k] = u[cells + n];
           out.uz[k] = u[2 * cells + n];
-          out.p[k] = p[n];
+          out.p[k] = solver_.pressure_at(n);
         }
     if (coupling_) {
       out.solid.assign(out.rho.size(), 0.0);

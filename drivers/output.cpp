@@ -16,11 +16,25 @@ void h5_check(herr_t e, const std::string& what) {
   if (e < 0) throw std::runtime_error("HDF5: " + what + " failed");
 }
 
-void write_dataset(hid_t file, const char* name, const std::vector<double>& data, const std::vector<hsize_t>& dims) {
-  hid_t space = H5Screate_simple(int(dims.size()), dims.data(), nullptr);
+// A (nz, ny, nx[, comps]) dataset written one z plane at a time from fill(z, plane), so that an
+// output needs a plane's buffer, not a field's (peak memory).
+template <class Fill>
+void write_planes(hid_t file, const char* name, const lbm::FlowField& f, int comps, Fill fill) {
+  const hsize_t plane = hsize_t(f.nx) * hsize_t(f.ny) * hsize_t(comps);
+  const hsize_t dims[4] = {hsize_t(f.nz), hsize_t(f.ny), hsize_t(f.nx), hsize_t(comps)};
+  const int rank = comps > 1 ? 4 : 3;
+  hid_t space = H5Screate_simple(rank, dims, nullptr);
   hid_t set = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  h5_check(H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), name);
+  hid_t mem = H5Screate_simple(1, &plane, nullptr);
+  std::vector<double> buf(plane);
+  for (int z = 0; z < f.nz; ++z) {
+    fill(z, buf.data());
+    const hsize_t start[4] = {hsize_t(z), 0, 0, 0}, count[4] = {1, dims[1], dims[2], dims[3]};
+    h5_check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
+    h5_check(H5Dwrite(set, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, buf.data()), name);
+  }
+  H5Sclose(mem);
   H5Dclose(set);
   H5Sclose(space);
 }
@@ -59,26 +73,29 @@ std::filesystem::path FieldWriter::write(long step, double time, const lbm::Flow
   const std::filesystem::path path = dir_ / rel;
   hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("HDF5: cannot create " + path.string());
-  const std::size_t n = f.rho.size();
-  const std::vector<hsize_t> dims{hsize_t(f.nz), hsize_t(f.ny), hsize_t(f.nx)};
-  std::vector<double> buf(n);
+  const std::size_t plane = std::size_t(f.nx) * std::size_t(f.ny);
+  const auto scalar = [&](const char* set, const std::vector<double>& v, auto to_si) {
+    write_planes(file, set, f, 1, [&](int z, double* b) {
+      const double* src = v.data() + std::size_t(z) * plane;
+      for (std::size_t k = 0; k < plane; ++k) b[k] = to_si(src[k]);
+    });
+  };
   for (const std::string& name : case_.fields) {
     if (name == "density") {
-      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.density_to_si(f.rho[k]);
-      write_dataset(file, "density", buf, dims);
+      scalar("density", f.rho, [&](double x) { return units_.density_to_si(x); });
     } else if (name == "pressure") {
-      for (std::size_t k = 0; k < n; ++k) buf[k] = units_.pressure_to_si(f.p[k]);
-      write_dataset(file, "pressure", buf, dims);
+      scalar("pressure", f.p, [&](double x) { return units_.pressure_to_si(x); });
     } else if (name == "phase") {
-      write_dataset(file, "phase", f.phi, dims);
+      scalar("phase", f.phi, [](double x) { return x; });
     } else if (name == "velocity") {
-      std::vector<double> v(3 * n);
-      for (std::size_t k = 0; k < n; ++k) {
-        v[3 * k] = units_.velocity_to_si(f.ux[k]);
-        v[3 * k + 1] = units_.velocity_to_si(f.uy[k]);
-        v[3 * k + 2] = units_.velocity_to_si(f.uz[k]);
-      }
-      write_dataset(file, "velocity", v, {dims[0], dims[1], dims[2], 3});
+      write_planes(file, "velocity", f, 3, [&](int z, double* b) {
+        const std::size_t o = std::size_t(z) * plane;
+        for (std::size_t k = 0; k < plane; ++k) {
+          b[3 * k] = units_.velocity_to_si(f.ux[o + k]);
+          b[3 * k + 1] = units_.velocity_to_si(f.uy[o + k]);
+          b[3 * k + 2] = units_.velocity_to_si(f.uz[o + k]);
+        }
+      });
     }
   }
   write_attribute(file, "time", time);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "allen_cahn.hpp"
@@ -281,9 +282,11 @@ class TwoPhase {
   std::vector<double> pressure() {
     std::vector<double> p = pressure_star();
     const auto& phi = phase_.phi();
-    for (std::size_t n = 0; n < p.size(); ++n) p[n] *= params_.density(phi[n]) * Dg::cs2;
+    for (std::size_t n = 0; n < p.size(); ++n) p[n] = pressure_from(p[n], phi[n]);
     return p;
   }
+  // p = p* rho(phi) c_s^2 at padded cell n (after prepare_read()).
+  double pressure_at(std::size_t n) const { return pressure_from(pstar_at(n), phase_.phi()[n]); }
 
   long steps_done() const { return steps_; }
 
@@ -300,6 +303,7 @@ class TwoPhase {
   const PoissonResult& capillary_start() const { return capillary_start_; }
 
  private:
+  double pressure_from(double pstar, double phi) const { return pstar * (params_.density(phi) * Dg::cs2); }
   template <bool SeparateDensity = false>
   PhaseFieldInterfaceT<SeparateDensity> interface_policy() const {
     const TwoPhaseParams& p = params_;
@@ -350,20 +354,22 @@ class TwoPhase {
       les.off[2 * a + 1] = block_.offset(e);
     }
     if (solid_) {
-      const lbm::DirectForcing df{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(),
-                                  block_.padded_cells(), solid_->pressure.data(), solid_->pressure_weight.data()};
+      const auto run = [&]<class I, class S>(const I& ifc, const S& df) {
+        const lbm::VelocityBasedCollision<Dg, T, I, lbm::EddyViscosity<M>, S> op{
+            ifc, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
+            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
+        lbm::collide_stream<Dg, T>(g_, links_, op);
+      };
+      const std::size_t N = block_.padded_cells();
       update_density_phase();
-      if (separate_density_) {
-        const PhaseFieldInterfaceT<true> iface_body = interface_policy<true>();
-        const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterfaceT<true>, lbm::EddyViscosity<M>, lbm::DirectForcing> op{
-            iface_body, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
-            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
-        lbm::collide_stream<Dg, T>(g_, links_, op);
-      } else {  // phi_rho would equal phi: the kernel without the second stencil (the same numbers)
-        const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>, lbm::DirectForcing> op{
-            iface, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
-            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
-        lbm::collide_stream<Dg, T>(g_, links_, op);
+      if (solid_->sets_pressure) {  // one-fluid cases (lbm/solid.hpp): phi = 1, so phi_rho never differs
+        if (separate_density_) throw std::logic_error("a body's p* targets with a separate density phase field");
+        run(iface, lbm::DirectForcing<true>{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(), N,
+                                            solid_->pressure.data(), solid_->pressure_weight.data()});
+      } else {
+        const lbm::DirectForcing<false> df{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(), N};
+        if (separate_density_) run(interface_policy<true>(), df);
+        else run(iface, df);  // phi_rho would equal phi: the kernel without the second stencil (the same numbers)
       }
     } else {
       const lbm::VelocityBasedCollision<Dg, T, PhaseFieldInterface, lbm::EddyViscosity<M>> op{

@@ -63,19 +63,22 @@ struct SolidField {
   std::vector<double> volume;     // solid volume fraction 1/2 - psi in [0, 1] (internal fluid, buoyancy)
   std::vector<double> velocity;   // u_s, component a at [a * cells + n]
   std::vector<double> force;      // rho a_b on the fluid, written by the kernel, [a * cells + n]
+  // The p* targets (one-fluid cases only; allocated by resize only then, 16 B per cell less in
+  // two-phase cases):
   std::vector<double> pressure;   // p* target of a solid cell where pressure_weight is 1, lattice units
   std::vector<double> pressure_weight;  // 1 where the kernel sets p* to that target, 0 elsewhere
-  bool sets_pressure = false;     // whether the owner fills the two above (else they stay 0: p* free)
+  bool sets_pressure = false;     // whether the owner fills the two above (else they are empty: p* free)
   std::vector<std::size_t> cells;  // the padded indices with volume > 0, increasing (fixed-order sums)
   std::vector<SolidSurfaceCell> surface;
 
-  void resize(std::size_t padded) {
+  void resize(std::size_t padded, bool with_pressure) {
+    sets_pressure = with_pressure;
     fraction.assign(padded, 0.0);
     volume.assign(padded, 0.0);
     velocity.assign(3 * padded, 0.0);
     force.assign(3 * padded, 0.0);
-    pressure.assign(padded, 0.0);
-    pressure_weight.assign(padded, 0.0);
+    pressure.assign(with_pressure ? padded : 0, 0.0);
+    pressure_weight.assign(with_pressure ? padded : 0, 0.0);
     cells.clear();
     surface.clear();
   }
@@ -83,7 +86,8 @@ struct SolidField {
   void clear() {
     const std::size_t N = fraction.size();
     for (std::size_t n : cells) {
-      fraction[n] = volume[n] = pressure[n] = pressure_weight[n] = 0;
+      fraction[n] = volume[n] = 0;
+      if (sets_pressure) pressure[n] = pressure_weight[n] = 0;
       for (int a = 0; a < 3; ++a) velocity[a * N + n] = force[a * N + n] = 0;
     }
     cells.clear();
@@ -91,19 +95,23 @@ struct SolidField {
   }
 };
 
-// Kernel policies: NoSolid compiles to nothing; DirectForcing applies a_b.
+// Kernel policies: NoSolid compiles to nothing; DirectForcing applies a_b, and with Pressure the
+// solid cells' p* targets.
 struct NoSolid {
   static constexpr bool active = false;
+  static constexpr bool sets_pressure = false;
 };
 
+template <bool Pressure>
 struct DirectForcing {
   static constexpr bool active = true;
+  static constexpr bool sets_pressure = Pressure;
   const double* fraction;
   const double* velocity;
   double* force;
   std::size_t cells;
-  const double* pressure;  // p* targets of the solid cells, where pressure_weight is 1
-  const double* pressure_weight;
+  const double* pressure = nullptr;  // p* targets of the solid cells, where pressure_weight is 1
+  const double* pressure_weight = nullptr;
 };
 
 }  // namespace leap::lbm

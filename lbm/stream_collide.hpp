@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include "boundary.hpp"
 #include "populations.hpp"
@@ -90,21 +91,52 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
       const std::ptrdiff_t first = std::ptrdiff_t(b.index(0, y0, z)), last = std::ptrdiff_t(b.index(nx - 1, y1 - 1, z)) + 1;
       if constexpr (requires { Collision::kPrepared; }) {
         // Two loops per chunk: the population-independent per-cell data into an L1-resident
-        // buffer (Collision::prepare), then the collision reading it back.
+        // buffer (Collision::prepare), then the collision reading it back. Cell x0 + i has its
+        // entry k at buf[k * kChunk + i].
         constexpr std::size_t M = std::size_t(Collision::kPrepared);
         alignas(64) double buf[M * kChunk];
+        // Float storage: the populations pass through a double staging buffer (one conversion
+        // loop per direction each way), so that the collision loop holds doubles only. With float
+        // loads and stores in it, GCC vectorized it 16 cells wide (the float vector's width), each
+        // double value in two registers, and spilled (345 stack loads per 8 cells, against 74 in
+        // double). The values are the same: float -> double is exact, and the double result is
+        // rounded to float once either way.
+        constexpr bool staged = !std::is_same_v<T, double>;
+        alignas(64) double stage[staged ? std::size_t(D::Q) * kChunk : 1];
         for (std::ptrdiff_t x0 = first; x0 < last; x0 += std::ptrdiff_t(kChunk)) {
-          const std::ptrdiff_t x1 = std::min(last, x0 + std::ptrdiff_t(kChunk));
-          double* const cb = buf - x0;
+          const std::ptrdiff_t x1 = std::min(last, x0 + std::ptrdiff_t(kChunk)), len = x1 - x0;
 #pragma omp simd
-          for (std::ptrdiff_t x = x0; x < x1; ++x) op.prepare(std::size_t(x), cb + x, kChunk);
-          op.finish_prepare(std::size_t(x0), std::size_t(x1), cb, kChunk);
+          for (std::ptrdiff_t x = x0; x < x1; ++x) op.prepare(std::size_t(x), buf + (x - x0), kChunk);
+          op.finish_prepare(std::size_t(x0), std::size_t(x1), buf, kChunk);
+          if constexpr (staged) {
+            static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
+              const T* const src = r[I] + x0;
+              double* const s = stage + std::size_t(I) * kChunk;
 #pragma omp simd
-          for (std::ptrdiff_t x = x0; x < x1; ++x) {
-            T f[D::Q];
-            static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = r[I][x]; });
-            op(f, std::size_t(x), cb + x, kChunk);
-            static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
+              for (std::ptrdiff_t i = 0; i < len; ++i) s[i] = double(src[i]);
+            });
+#pragma omp simd
+            for (std::ptrdiff_t x = x0; x < x1; ++x) {
+              double f[D::Q];
+              const std::ptrdiff_t i = x - x0;
+              static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = stage[std::size_t(I) * kChunk + i]; });
+              op(f, std::size_t(x), buf + i, kChunk);
+              static_for<D::Q>([&](auto I) __attribute__((always_inline)) { stage[std::size_t(I) * kChunk + i] = f[I]; });
+            }
+            static_for<D::Q>([&](auto I) __attribute__((always_inline)) {
+              T* const dst = w[I] + x0;
+              const double* const s = stage + std::size_t(I) * kChunk;
+#pragma omp simd
+              for (std::ptrdiff_t i = 0; i < len; ++i) dst[i] = T(s[i]);
+            });
+          } else {
+#pragma omp simd
+            for (std::ptrdiff_t x = x0; x < x1; ++x) {
+              T f[D::Q];
+              static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = r[I][x]; });
+              op(f, std::size_t(x), buf + (x - x0), kChunk);
+              static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
+            }
           }
         }
       } else {

@@ -100,11 +100,11 @@ struct VelocityBasedCollision {
     out[kOmega * stride] = 1.0 / tau;
   }
 
-  // The wall floor on the prepared cells [x0, x1) (buffer entry of cell n at cb[n]).
-  void finish_prepare(std::size_t x0, std::size_t x1, double* cb, std::size_t stride) const {
+  // The wall floor on the prepared cells [x0, x1) (buffer entry of cell n at buf[n - x0]).
+  void finish_prepare(std::size_t x0, std::size_t x1, double* buf, std::size_t stride) const {
     const std::size_t* k = std::lower_bound(wall_cells, wall_cells + wall_count, x0);
     for (; k != wall_cells + wall_count && *k < x1; ++k) {
-      double* out = cb + *k;
+      double* out = buf + (*k - x0);
       const double nu = std::max(out[kNu * stride], wall_nu);
       const double tau = 0.5 + 3.0 * nu;
       out[kNu * stride] = nu;
@@ -113,12 +113,14 @@ struct VelocityBasedCollision {
     }
   }
 
-  [[gnu::always_inline, gnu::flatten]] inline void operator()(T (&g)[D::Q], std::size_t n, const double* in,
+  // G: the storage type T, or double where the sweep stages float populations (stream_collide.hpp).
+  template <class G>
+  [[gnu::always_inline, gnu::flatten]] inline void operator()(G (&g)[D::Q], std::size_t n, const double* in,
                                                               std::size_t stride) const {
     double p, j[3], m2[6];
     raw_moments<D>(g, p, j, m2);
     const double p_in = p;  // f = g - p* w_i below takes the populations' own p*
-    if constexpr (Solid::active) {
+    if constexpr (Solid::sets_pressure) {
       // A solid cell's pressure (solid.hpp): g_i + (p_t - p*) w_i, which changes p* and the
       // diagonal of the second moment, not j, nor f = g - p* w_i that the operator collides.
       // Without a branch (weight 0 where the owner sets no pressure: dp = +-0, the same numbers),
@@ -162,7 +164,7 @@ struct VelocityBasedCollision {
     static_for<D::Q>([&](auto I) __attribute__((always_inline)) { f[I] = double(g[I]) - p_in * D::w[I]; });
     const std::array<double, 3> acc{acc_[0], acc_[1], acc_[2]};
     central_moment_collide<D, double, true>(f, in[kOmega * stride], omega_bulk, acc);
-    static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = T(f[I] + p * D::w[I]); });
+    static_for<D::Q>([&](auto I) __attribute__((always_inline)) { g[I] = G(f[I] + p * D::w[I]); });
     u_out[n] = v[0];
     u_out[cells + n] = v[1];
     u_out[2 * cells + n] = v[2];
