@@ -263,6 +263,7 @@ void read_domain(CaseReader& r, CaseSpec& c) {
     }
   }
   c.origin = d.vec3("origin", "m").value_or(std::array<double, 3>{0, 0, 0});
+  c.grid_origin = d.origin(cells ? "cells" : "dx");
 }
 
 // [fluid] (one fluid) or [fluids] with [interface] and [les] (water and air).

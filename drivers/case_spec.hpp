@@ -100,6 +100,7 @@ struct CaseSpec {
   std::array<int, 3> cells{1, 1, 1};
   double dx = 0;                                  // m
   std::array<double, 3> origin{0, 0, 0};          // m
+  std::string grid_origin;                        // "file:line" of the key that sets the grid (or "--set ...")
   // [fluid]
   double density = 1000;                          // kg/m^3
   double kinematic_viscosity = 0;                 // m^2/s

@@ -55,6 +55,9 @@ struct RunResult {
   long steps = 0;
   double wall = 0, mlups = 0;
   std::string status = "completed", message;
+  struct {
+    double resident = 0, peak = 0, estimate = 0;  // B
+  } memory;
 };
 
 void write_summary(const std::filesystem::path& out, const CaseSpec& c, const Conversion& conv, const Model& model,
@@ -88,7 +91,12 @@ void write_summary(const std::filesystem::path& out, const CaseSpec& c, const Co
       .add_raw("final", final)
       .add_raw("warnings", warnings)
       .add("fields", std::string("fields.xdmf"))
-      .add("series", std::string("series.csv"));
+      .add("series", std::string("series.csv"))
+      .add_raw("memory", JsonObject()
+                             .add("resident_bytes", r.memory.resident)
+                             .add("peak_resident_bytes", r.memory.peak)
+                             .add("estimate_peak_bytes", r.memory.estimate)
+                             .str(2));
   if (const std::string b = model.body_summary(); !b.empty()) s.add_raw("body", b);
   pinch.summary(s);
   std::ofstream(out / "summary.json") << s.str() << "\n";
@@ -99,6 +107,7 @@ void write_summary(const std::filesystem::path& out, const CaseSpec& c, const Co
 int check_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
   const CaseSpec c = read_case(case_dir, overrides);
   const Conversion v = derive_conversion(c);
+  check_memory(c);
   std::cout << describe(c, v) << "ok          " << c.file.string() << " is valid\n";
   return 0;
 }
@@ -108,6 +117,8 @@ int check_case(const std::filesystem::path& case_dir, const std::vector<std::str
 int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   const CaseSpec c = read_case(case_dir, opt.overrides);
   const Conversion conv = derive_conversion(c);
+  check_memory(c);  // before any allocation
+  const MemoryNeed need = memory_needed(c);
   const Units& u = conv.units;
   const std::filesystem::path out = opt.output.value_or(c.output_dir);
   std::filesystem::create_directories(out);
@@ -168,8 +179,9 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   log.print(fmt::format("done        {} steps, t = {:.6g} s, wall {:.2f} s, {:.2f} MLUPS (solver), status {}\n", n,
                         n * u.dt, r.wall, r.mlups, r.status));
   const double rss = double(resident_bytes()), peak = double(peak_resident_bytes()), cells = double(model->cells());
-  log.print(fmt::format("memory      resident {:.3g} GB = {:.0f} B/cell (estimate {:.0f}); peak {:.0f} B/cell (set-up included)\n",
-                        rss / 1e9, rss / cells, storage_per_cell(c).bytes_per_cell, peak / cells));
+  log.print(fmt::format("memory      resident {:.3g} GB = {:.0f} B/cell (estimate {:.0f}); peak {:.3g} GB (estimate {:.3g})\n",
+                        rss / 1e9, rss / cells, storage_per_cell(c).bytes_per_cell, peak / 1e9, need.total / 1e9));
+  r.memory = {rss, peak, need.total};
   write_summary(out, c, conv, *model, r, final_json(c, d0, last), pinch);
   return r.status == "completed" ? 0 : 3;
 }

@@ -168,6 +168,9 @@ std::string describe(const CaseSpec& c, const Conversion& v) {
     const double cells = double(c.cells[0]) * c.cells[1] * c.cells[2];
     s += fmt::format("storage     {} populations: {:.0f} B/cell ({}), {:.3g} GB for {:.4g} cells\n",
                      lbm::precision_name(c.precision), m.bytes_per_cell, m.breakdown, m.bytes_per_cell * cells / 1e9, cells);
+    const MemoryNeed need = memory_needed(c);
+    const std::size_t avail = available_bytes();
+    s += fmt::format("memory      {:.3g} GB at the peak: ", need.total / 1e9) + need.text + (avail > 0 ? fmt::format("; {:.3g} GB available\n", double(avail) / 1e9) : "\n");
   }
   s += fmt::format("time step   dt = {:.6g} s, {} steps to end_time = {:.6g} s\n", u.dt,
                    std::llround(std::ceil(c.end_time / u.dt - 1e-9)), c.end_time);

@@ -28,28 +28,36 @@ struct PoissonResult {
 
 namespace detail {
 
-// Sum of a[k] * b[k] over k < n in blocks of 4096: block sums in parallel, their sum in order.
-inline double fixed_order_dot(const std::vector<double>& a, const std::vector<double>& b) {
+// Sum of term(i) over i < n in blocks of 4096: block sums in parallel, their sum in order.
+template <class Term>
+inline double fixed_order_sum(std::size_t n, Term term) {
   constexpr std::size_t kBlock = 4096;
-  const std::size_t n = a.size(), blocks = (n + kBlock - 1) / kBlock;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<double> part(blocks, 0.0);
 #pragma omp parallel for schedule(static) if (blocks > 4)
   for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(blocks); ++k) {
     double s = 0;
     const std::size_t end = std::min(n, std::size_t(k + 1) * kBlock);
-    for (std::size_t i = std::size_t(k) * kBlock; i < end; ++i) s += a[i] * b[i];
+    for (std::size_t i = std::size_t(k) * kBlock; i < end; ++i) s += term(i);
     part[std::size_t(k)] = s;
   }
   double s = 0;
   for (double v : part) s += v;
   return s;
 }
+inline double fixed_order_dot(const std::vector<double>& a, const std::vector<double>& b) {
+  return fixed_order_sum(a.size(), [&](std::size_t i) { return a[i] * b[i]; });
+}
+// The plain sum: the same numbers as the dot product with a vector of ones (x * 1 is exact).
+inline double fixed_order_sum(const std::vector<double>& a) {
+  return fixed_order_sum(a.size(), [&](std::size_t i) { return a[i]; });
+}
 
 }  // namespace detail
 
 // F: three components on the interior cells (x fastest), lattice units (dx = 1).
 inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::array<bool, 3>& periodic,
-                                        const std::array<std::vector<double>, 3>& F, double tolerance = 1e-10,
+                                        std::array<std::vector<double>, 3> F, double tolerance = 1e-10,
                                         int max_iterations = 5000) {
   const std::size_t N = std::size_t(n[0]) * n[1] * n[2];
   const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
@@ -86,8 +94,8 @@ inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::
   face_sum(b, [&](std::size_t k, std::size_t m, int a, int d) {
     return -d * 0.5 * (F[std::size_t(a)][k] + F[std::size_t(a)][m]);
   });
-  const std::vector<double> ones(N, 1.0);
-  const double mean_b = detail::fixed_order_dot(b, ones) / double(N);
+  for (auto& c : F) std::vector<double>().swap(c);  // not needed any more (peak memory of the set-up)
+  const double mean_b = detail::fixed_order_sum(b) / double(N);
   for (double& v : b) v -= mean_b;
 
   PoissonResult res;
@@ -113,7 +121,7 @@ inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) d[std::size_t(k)] = r[std::size_t(k)] + beta * d[std::size_t(k)];
   }
-  const double mean_p = detail::fixed_order_dot(res.p, ones) / double(N);
+  const double mean_p = detail::fixed_order_sum(res.p) / double(N);
   for (double& v : res.p) v -= mean_p;
   return res;
 }

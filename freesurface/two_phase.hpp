@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "allen_cahn.hpp"
@@ -328,7 +329,7 @@ class TwoPhase {
           const lbm::InterfaceCell c = iface(b.index(x, y, z));
           for (int a = 0; a < 3; ++a) F[std::size_t(a)][k] = c.force[a];
         }
-    capillary_start_ = balancing_pressure({b.nx, b.ny, b.nz}, periodic_, F);
+    capillary_start_ = balancing_pressure({b.nx, b.ny, b.nz}, periodic_, std::move(F));
     const std::vector<double>& pc = capillary_start_.p;
     double light = 0, count = 0;
     for (std::size_t k = 0; k < N; ++k)

@@ -38,3 +38,8 @@ if(PVPYTHON)
 else()
   message(WARNING "pvpython not found: the ParaView check of the XDMF output is not registered")
 endif()
+
+add_test(NAME output.memory_estimate_and_refusal
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.py $<TARGET_FILE:leap>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/still_box ${CMAKE_BINARY_DIR}/test-output/memory)
+set_tests_properties(output.memory_estimate_and_refusal PROPERTIES LABELS output TIMEOUT 180)
