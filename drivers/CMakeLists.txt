@@ -30,6 +30,7 @@ add_library(leap_drivers
   bench.cpp
   body_case.cpp
   case_spec.cpp
+  checkpoint.cpp
   diagnostics.cpp
   memory.cpp
   mesh_info.cpp

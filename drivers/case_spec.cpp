@@ -417,6 +417,9 @@ void read_output(CaseReader& r, CaseSpec& c) {
   c.output_dir = c.dir / o.string("directory").value_or("output");
   c.fields_every = o.number("fields_every", 0.0, 0, kHuge, false, "s");
   c.series_every = o.number("series_every", 0.0, 0, kHuge, false, "s");
+  c.checkpoint_every = o.number("checkpoint_every", 0.0, 0, kHuge, false, "s");
+  c.checkpoint_wall = o.number("checkpoint_wall", 0.0, 0, kHuge, false, "s");
+  c.checkpoint_keep = int(o.integer("checkpoint_keep", 1, 1000).value_or(2));
   if (c.two_phase) c.fields.push_back("phase");
   if (auto fl2 = o.strings("fields", {"density", "velocity", "pressure", "phase"})) {
     for (const auto& f2 : *fl2)

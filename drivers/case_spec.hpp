@@ -131,6 +131,9 @@ struct CaseSpec {
   double fields_every = 0;                        // s, 0: first and last only
   double series_every = 0;                        // s, 0: end_time / 1000
   std::vector<std::string> fields{"density", "velocity", "pressure"};  // + "phase" in two-phase cases
+  double checkpoint_every = 0;                    // s of simulated time, 0: none on that schedule
+  double checkpoint_wall = 0;                     // s of wall-clock time, 0: none on that schedule
+  int checkpoint_keep = 2;                        // the newest this many are kept
   // [body]
   std::optional<BodySpec> body;
   // [guard]

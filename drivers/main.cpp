@@ -34,6 +34,11 @@ int main(int argc, char** argv) {
   auto* steps = r->add_option("--steps", run.steps, "stop after N time steps")->check(positive);
   auto* until = r->add_option("--until", run.until, "stop at this simulated time (s)")->check(positive);
   steps->excludes(until);
+  r->add_option("--restart", run.restart,
+                "continue from a checkpoint (FILE, or latest: the newest in OUTPUT/checkpoints) into the same output "
+                "directory; --steps and --until count from the start of the run")
+      ->expected(0, 1)
+      ->default_str("latest");
 
   std::string check_dir;
   std::vector<std::string> check_sets;

@@ -29,6 +29,7 @@ class SinglePhaseModel final : public Model {
   }
   void step() override { solver_->step(); }
   void fields(lbm::FlowField& out) override { solver_->macroscopic(out); }
+  void state(lbm::StateArchive& a) override { solver_->state(a); }
   std::size_t cells() const override { return solver_->block().interior_cells(); }
   std::string description() const override { return "single-phase"; }
 

@@ -44,6 +44,9 @@ class Model {
   virtual std::string failure() const { return ""; }
   // Per-pass wall times of the step (leap bench): enable (or restart), step, then read (name,
   // seconds per step); empty where the model does not time its passes.
+  // Checkpoints: the solver's state (lbm/state.hpp); why this model has none yet, or "".
+  virtual void state(lbm::StateArchive& a) = 0;
+  virtual std::string no_checkpoint() const { return ""; }
   virtual void enable_pass_times() {}
   virtual std::vector<std::pair<std::string, double>> pass_seconds_per_step() const { return {}; }
 };

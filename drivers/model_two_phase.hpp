@@ -133,6 +133,12 @@ class TwoPhaseModel final : public Model {
   }
 
   std::size_t cells() const override { return solver_.block().interior_cells(); }
+  void state(lbm::StateArchive& a) override { solver_.state(a); }
+  std::string no_checkpoint() const override {
+    return coupling_ ? "checkpoints of a case with a [body] are not implemented yet (the body's ODE, event and output "
+                       "state are not saved)"
+                     : "";
+  }
   void enable_pass_times() override { solver_.enable_pass_times(); }
   std::vector<std::pair<std::string, double>> pass_seconds_per_step() const override {
     const auto* t = solver_.pass_times();

@@ -140,7 +140,52 @@ void FieldWriter::write_xdmf() const {
   std::filesystem::rename(tmp, xdmf_);
 }
 
-SeriesWriter::SeriesWriter(const std::filesystem::path& file, bool two_phase) : out_(file), two_phase_(two_phase) {
+std::vector<std::pair<long, double>> FieldWriter::snapshots() const {
+  std::vector<std::pair<long, double>> v;
+  for (const Snapshot& s : snapshots_) v.emplace_back(s.step, s.time);
+  return v;
+}
+
+void FieldWriter::restore(const std::vector<std::pair<long, double>>& s) {
+  snapshots_.clear();
+  for (const auto& [step, time] : s) snapshots_.push_back({step, time, fmt::format("fields/fields_{:08d}.h5", step)});
+  write_xdmf();
+}
+
+namespace {
+// Keeps the header and comment lines of a CSV file and its rows whose first column is at most
+// `last`; the rest is dropped. Throws when the file cannot be read or rewritten.
+void truncate_rows_after(const std::filesystem::path& file, long last) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("restart: cannot read " + file.string() + " to continue it");
+  std::string kept, line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header || line.empty() || line[0] == '#') {
+      header = header && (line.empty() || line[0] == '#');
+      kept += line + "\n";
+      continue;
+    }
+    if (std::stol(line.substr(0, line.find(','))) > last) break;
+    kept += line + "\n";
+  }
+  in.close();
+  std::ofstream out(file, std::ios::trunc);
+  out << kept;
+  if (!out.flush()) throw std::runtime_error("restart: cannot rewrite " + file.string());
+}
+}  // namespace
+
+SeriesWriter::SeriesWriter(const std::filesystem::path& file, bool two_phase, std::optional<long> after)
+    : two_phase_(two_phase) {
+  if (after) {
+    truncate_rows_after(file, *after);
+    out_.open(file, std::ios::app);
+    if (!out_) throw std::runtime_error("restart: cannot append to " + file.string());
+    return;
+  }
+  out_.open(file);
+  if (!out_) throw std::runtime_error("cannot create " + file.string());
   out_ << "step,time_s,mass_kg,kinetic_energy_J,max_speed_m_s,max_lattice_velocity,mean_velocity_x_m_s,"
           "mean_velocity_y_m_s,mean_velocity_z_m_s"
        << (two_phase ? ",water_volume_m3,phi_min,phi_max,air_components,water_centroid_x_m,water_centroid_y_m,"
@@ -157,10 +202,10 @@ void SeriesWriter::write(long step, double time, const Diagnostics& d) {
                         d.phi_max, d.air_components.size(), d.water_centroid[0], d.water_centroid[1], d.water_centroid[2],
                         d.water_velocity[0], d.water_velocity[1], d.water_velocity[2]);
   out_ << "\n";
-  out_.flush();
+  if (!out_.flush()) throw std::runtime_error("cannot write the time series (series.csv): disk full or not writable?");
 }
 
-Log::Log(const std::filesystem::path& file) : out_(file) {}
+Log::Log(const std::filesystem::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::out) {}
 
 void Log::print(const std::string& s) {
   std::cout << s << std::flush;

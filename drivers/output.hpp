@@ -3,6 +3,8 @@
 // fields.xdmf, "Xdmf Reader"), the CSV time series, summary.json and the log.
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <utility>
 #include <array>
 #include <string>
 #include <vector>
@@ -19,6 +21,9 @@ class FieldWriter {
   // Writes fields/fields_<step>.h5 and rewrites fields.xdmf; returns the HDF5 path.
   std::filesystem::path write(long step, double time, const lbm::FlowField& f);
   const std::filesystem::path& xdmf() const { return xdmf_; }
+  // The snapshots written so far (step, time), for checkpoints; restore() sets them on a restart.
+  std::vector<std::pair<long, double>> snapshots() const;
+  void restore(const std::vector<std::pair<long, double>>& s);
 
  private:
   void write_xdmf() const;
@@ -35,7 +40,9 @@ class FieldWriter {
 
 class SeriesWriter {
  public:
-  SeriesWriter(const std::filesystem::path& file, bool two_phase);
+  // A new file; or, continuing a run from step `after` (a restart), the file's rows up to that
+  // step are kept and the rest dropped (rows a killed run wrote after its last checkpoint).
+  SeriesWriter(const std::filesystem::path& file, bool two_phase, std::optional<long> after = std::nullopt);
   void write(long step, double time, const Diagnostics& d);
 
  private:
@@ -46,7 +53,7 @@ class SeriesWriter {
 // A log that tees to the terminal.
 class Log {
  public:
-  explicit Log(const std::filesystem::path& file);
+  explicit Log(const std::filesystem::path& file, bool append = false);
   void print(const std::string& s);  // line(s), to stdout and the log
 
  private:

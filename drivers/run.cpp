@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include <optional>
 
 #include "case_spec.hpp"
+#include "checkpoint.hpp"
 #include "diagnostics.hpp"
 #include "run_diagnostics.hpp"
 #include "lbm/single_phase.hpp"
@@ -25,6 +27,31 @@ namespace leap::drivers {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// SIGINT / SIGTERM: the run finishes its step, writes a checkpoint and stops (run_case).
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// Installs the handlers for the lifetime of a run and puts the previous ones back.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction a {};
+    a.sa_handler = on_stop_signal;
+    sigemptyset(&a.sa_mask);
+    sigaction(SIGINT, &a, &old_int_);
+    sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  int received() const { return g_stop_signal; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
 
 // The measured diagnostics of the current fields, positions in the world.
 Diagnostics measure(const lbm::FlowField& f, const CaseSpec& c, const Units& u, const lbm::Faces& faces) {
@@ -121,14 +148,27 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   const MemoryNeed need = memory_needed(c);
   const Units& u = conv.units;
   const std::filesystem::path out = opt.output.value_or(c.output_dir);
+  const std::filesystem::path checkpoint_dir = out / "checkpoints";
+  const bool restart = opt.restart.has_value();
+  std::filesystem::path restart_file;
+  if (restart) restart_file = find_checkpoint(checkpoint_dir, *opt.restart);  // exit 2 before anything is written
   std::filesystem::create_directories(out);
-  Log log(out / "log.txt");
+  Log log(out / "log.txt", restart);
   log.print(describe(c, conv));
   log.print(fmt::format("threads     {} (OpenMP)\noutput      {}\n", omp_get_max_threads(), out.string()));
   const Schedule sched = make_schedule(c, u, opt.steps, opt.until);
 
   auto model = make_model(c, conv);
-  if (const std::string note = model->start_note(); !note.empty()) log.print(note);
+  const bool checkpoints = c.checkpoint_every > 0 || c.checkpoint_wall > 0;
+  if (const std::string why = model->no_checkpoint(); !why.empty() && (checkpoints || restart))
+    throw CaseError(c.file.string() + ": [output] checkpoint_every / checkpoint_wall, --restart: " + why);
+  const CheckpointCase identity = checkpoint_case(c, u, *model);
+  RunLoopState resumed;
+  if (restart) {
+    resumed = read_checkpoint(restart_file, identity, *model);
+    log.print(fmt::format("restart     from {} at step {}, t = {:.6g} s\n", restart_file.string(), resumed.step, resumed.time));
+  }
+  if (const std::string note = model->start_note(); !note.empty() && !restart) log.print(note);
   model->open_outputs(out);
   const lbm::Faces faces = lattice_faces(c, u);
   const BlowUpGuard guard(c, *model);
@@ -136,19 +176,44 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
 
   lbm::FlowField field;
   FieldWriter fields(out, c, u);
-  SeriesWriter series(out / "series.csv", runs_two_phase_kernel(c));
+  RunResult r;
+  long& n = r.steps;
+  SeriesWriter series(out / "series.csv", runs_two_phase_kernel(c), restart ? std::optional<long>(resumed.step) : std::nullopt);
+  Diagnostics d0;
+  if (restart) {
+    n = resumed.step;
+    d0.mass = resumed.mass0;
+    d0.phase_volume = resumed.phase_volume0;
+    fields.restore(resumed.snapshots);
+  }
   model->fields(field);
-  const Diagnostics d0 = measure(field, c, u, faces);
-  series.write(0, 0.0, d0);
-  model->write_series(0, 0.0);
-  fields.write(0, 0.0, field);
-  Diagnostics last = d0;
+  Diagnostics last = measure(field, c, u, faces);
+  if (!restart) {
+    d0 = last;
+    series.write(0, 0.0, d0);
+    model->write_series(0, 0.0);
+    fields.write(0, 0.0, field);
+  }
 
+  // A checkpoint of the state after step n, unless the fields have blown up (the last good
+  // checkpoint is never replaced by a bad one).
+  auto last_checkpoint_wall = Clock::now();
+  const auto checkpoint = [&]() -> std::string {
+    model->fields(field);
+    last = measure(field, c, u, faces);
+    if (const std::string bad = guard.check(n, n * u.dt, last); !bad.empty()) return bad;
+    RunLoopState st{n, n * u.dt, d0.mass, d0.phase_volume, fields.snapshots()};
+    const auto path = write_checkpoint(checkpoint_dir, identity, st, *model, c.checkpoint_keep);
+    last_checkpoint_wall = Clock::now();
+    log.print(fmt::format("checkpoint  step {}, t = {:.6g} s: {}\n", n, n * u.dt, path.string()));
+    return "";
+  };
+
+  const StopSignals signals;
   Progress progress(sched.total, u.dt, double(model->cells()));
   const auto start = Clock::now();
   double stepping = 0;  // wall seconds spent in solver steps
-  RunResult r;
-  long& n = r.steps;
+  int stopped_by = 0;
   while (n < sched.total) {
     const auto t0 = Clock::now();
     model->step();
@@ -171,18 +236,43 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       if (field_due) fields.write(n, n * u.dt, field);
     }
     progress.after_step(n, stepping, last);
+    const bool wall_due =
+        c.checkpoint_wall > 0 && std::chrono::duration<double>(Clock::now() - last_checkpoint_wall).count() >= c.checkpoint_wall;
+    const bool can_checkpoint = model->no_checkpoint().empty();
+    if ((checkpoints && (sched.due(n, c.checkpoint_every) || wall_due) && n < sched.total) ||
+        (signals.received() && can_checkpoint)) {
+      r.message = checkpoint();
+      if (!r.message.empty()) {
+        r.status = "blow_up";
+        fields.write(n, n * u.dt, field);
+        break;
+      }
+    }
+    if (signals.received()) {
+      stopped_by = signals.received();
+      r.status = stopped_by == SIGINT ? "interrupted" : "terminated";
+      break;
+    }
   }
   progress.finish();
   r.wall = std::chrono::duration<double>(Clock::now() - start).count();
-  r.mlups = double(model->cells()) * n / std::max(stepping, 1e-12) / 1e6;
+  r.mlups = double(model->cells()) * double(n - resumed.step) / std::max(stepping, 1e-12) / 1e6;
   if (!r.message.empty()) log.print("error       " + r.message + "\n");
   log.print(fmt::format("done        {} steps, t = {:.6g} s, wall {:.2f} s, {:.2f} MLUPS (solver), status {}\n", n,
                         n * u.dt, r.wall, r.mlups, r.status));
+  if (stopped_by && model->no_checkpoint().empty())
+    log.print(fmt::format("stopped     by {} after step {}; continue with: leap run {}{} --restart latest\n",
+                          stopped_by == SIGINT ? "SIGINT" : "SIGTERM", n, case_dir.string(),
+                          opt.output ? " -o " + opt.output->string() : std::string()));
+  else if (stopped_by)
+    log.print(fmt::format("stopped     by {} after step {}, without a checkpoint: {}\n", stopped_by == SIGINT ? "SIGINT" : "SIGTERM",
+                          n, model->no_checkpoint()));
   const double rss = double(resident_bytes()), peak = double(peak_resident_bytes()), cells = double(model->cells());
   log.print(fmt::format("memory      resident {:.3g} GB = {:.0f} B/cell (estimate {:.0f}); peak {:.3g} GB (estimate {:.3g})\n",
                         rss / 1e9, rss / cells, storage_per_cell(c).bytes_per_cell, peak / 1e9, need.total / 1e9));
   r.memory = {rss, peak, need.total};
   write_summary(out, c, conv, *model, r, final_json(c, d0, last), pinch);
+  if (stopped_by) return 128 + stopped_by;
   return r.status == "completed" ? 0 : 3;
 }
 

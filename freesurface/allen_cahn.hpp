@@ -158,6 +158,13 @@ class AllenCahn {
     apply_solid_ghosts();
   }
 
+  // Checkpoints (lbm/state.hpp): the populations and phi with its ghosts. A body's wetting cells
+  // are not included (they are set again by each step's placement; body cases have no checkpoints yet).
+  void state(lbm::StateArchive& a) {
+    h_.state(a, "h");
+    a.array("phi", phi_.data(), phi_.size());
+  }
+
  private:
   struct Collide {
     const double *phi, *u;

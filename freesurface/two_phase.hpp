@@ -232,6 +232,16 @@ class TwoPhase {
     ++steps_;
   }
 
+  // Checkpoints (lbm/state.hpp): both lattices, phi, u^n and the kernel's second velocity array
+  // (its ghost entries are read before they are written again), and the step count.
+  void state(lbm::StateArchive& a) {
+    phase_.state(a);
+    g_.state(a, "g");
+    a.array("u", u_.data(), u_.size());
+    a.array("u_next", u_next_.data(), u_next_.size());
+    a.value("steps", steps_);
+  }
+
   // Wall time per pass, summed over the steps since enable_pass_times() (leap bench).
   struct PassTimes {
     double phase_collide = 0;  // h collide-stream (with the interface normal)

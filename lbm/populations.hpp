@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "block.hpp"
+#include "state.hpp"
 
 namespace leap::lbm {
 
@@ -36,6 +37,12 @@ class Populations {
   // True when the next step is odd (the array holds post-collision values in reversed slots).
   bool odd_next() const { return odd_next_; }
   void flip() { odd_next_ = !odd_next_; }
+  // The whole padded array (ghost slots included: an even step's incoming values sit there) and
+  // the step parity.
+  void state(StateArchive& a, const std::string& name) {
+    a.array(name, data_.get(), std::size_t(D::Q) * n_);
+    a.flag(name + "_odd_next", odd_next_);
+  }
 
  private:
   Block block_;

@@ -9,6 +9,7 @@
 
 #include "block.hpp"
 #include "boundary.hpp"
+#include "state.hpp"
 #include "wall_floor.hpp"
 
 namespace leap::lbm {
@@ -48,6 +49,7 @@ class SinglePhase {
   virtual void initialize_equilibrium(const FlowField& init) = 0;
   virtual void step() = 0;
   virtual void macroscopic(FlowField& out) const = 0;
+  virtual void state(StateArchive& a) = 0;  // checkpoints (state.hpp)
   virtual int q() const = 0;
   virtual std::size_t bytes_per_cell_update() const = 0;  // populations read + written
   virtual const void* raw_data(std::size_t& bytes) const = 0;

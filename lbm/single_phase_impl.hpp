@@ -97,6 +97,8 @@ class SinglePhaseImpl final : public SinglePhase {
         }
   }
 
+  void state(StateArchive& a) override { pop_.state(a, "f"); }
+
  private:
   template <bool Forced>
   Op<D, T, Forced> make_op(const std::array<T, 3>& F) const {

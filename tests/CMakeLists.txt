@@ -43,3 +43,20 @@ add_test(NAME output.memory_estimate_and_refusal
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_memory.py $<TARGET_FILE:leap>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/still_box ${CMAKE_BINARY_DIR}/test-output/memory)
 set_tests_properties(output.memory_estimate_and_refusal PROPERTIES LABELS output TIMEOUT 180)
+
+# Kill-and-restart (SIGKILL at a random moment after a checkpoint, SIGTERM), compared bitwise with
+# the uninterrupted run: one fluid; water and air with LES and a shear flow, in double and float.
+add_test(NAME output.restart_single_phase
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
+          single_phase ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_channel 1600 --set domain.dx=0.00025)
+set(LEAP_RESTART_TWO_PHASE --set domain.dx=0.0016 --set "initial.air.velocity=[0.5,0.0,0.0]" --set "les.model=\"vreman\""
+    --set output.fields_every=0.002)
+add_test(NAME output.restart_two_phase
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
+          two_phase ${CMAKE_CURRENT_SOURCE_DIR}/data/still_box 300 ${LEAP_RESTART_TWO_PHASE})
+add_test(NAME output.restart_two_phase_float
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
+          two_phase_float ${CMAKE_CURRENT_SOURCE_DIR}/data/still_box 300 ${LEAP_RESTART_TWO_PHASE}
+          --set "lattice.precision=\"float\"")
+set_tests_properties(output.restart_single_phase output.restart_two_phase output.restart_two_phase_float
+                     PROPERTIES LABELS output TIMEOUT 300)
