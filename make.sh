@@ -50,7 +50,7 @@ case "$cmd" in
     exec build/leap run "$case_dir" "$@" ;;
   test)
     build
-    ctest --test-dir build --output-on-failure
+    ctest --test-dir build --output-on-failure -j "${LEAP_JOBS:-$(nproc)}"
     # Development checks: warnings are errors here (never in a user's build), in the native variant
     # (-march=native, with AVX-512 where the CPU has it) and in the sanitizer build.
     echo "make.sh: the native build (-march=native, warnings as errors) in build-native-check/"

@@ -226,6 +226,15 @@ void Coupling::ghost_targets(FluidAccess& fluid) {
   }
 }
 
+void Coupling::state(lbm::StateArchive& a, const std::vector<EventHit>& history) {
+  a.array("inside_momentum", previous_.momentum.data(), 3);
+  a.array("inside_angular", previous_.angular.data(), 3);
+  a.array("inside_weight_moment_arm", previous_.weight_moment_arm.data(), 3);
+  a.value("inside_mass", previous_.mass);
+  a.flag("inside_known", have_previous_);
+  body_.dynamics().state(a, history);
+}
+
 Vec3 Coupling::lattice_arm(std::size_t n) const {
   const auto [x, y, z] = grid_.block.coordinates(n);
   const Vec3 c = grid_.origin + grid_.units.dx * Vec3(x + 0.5, y + 0.5, z + 0.5);

@@ -48,6 +48,7 @@
 
 #include "immersed_body.hpp"
 #include "lbm/block.hpp"
+#include "lbm/state.hpp"
 #include "lbm/solid.hpp"
 #include "lbm/units.hpp"
 
@@ -146,6 +147,10 @@ class Coupling {
   LatticeLoad forcing_load(const InsideFluid& before, const InsideFluid& after) const;
   LatticeLoad pressure_load(FluidAccess& fluid) const;
   Vec3 lattice_arm(std::size_t n) const;  // r = x_cell - x_G in cells
+  // Checkpoints (lbm/state.hpp): the inside fluid of the last step and the body's dynamics
+  // (history: the events passed so far, whose actions a restore runs again). The map is made anew
+  // by the next step's placement.
+  void state(lbm::StateArchive& a, const std::vector<EventHit>& history);
 
  private:
   ImmersedBody& body_;

@@ -155,6 +155,35 @@ bool RigidBody::run_actions(const std::vector<EventHit>& hits) {
   return ran;
 }
 
+void RigidBody::state(lbm::StateArchive& a, const std::vector<EventHit>& history) {
+  RigidBodyState s = state_;
+  double t = t_;
+  Eigen::Matrix3d J = J_, J_inv = J_inv_;
+  a.array("body_x", s.x.data(), 3);
+  a.array("body_q", s.q.coeffs().data(), 4);
+  a.array("body_P", s.P.data(), 3);
+  a.array("body_L", s.L.data(), 3);
+  a.value("body_t", t);
+  a.array("body_J", J.data(), 9);
+  a.array("body_J_inv", J_inv.data(), 9);
+  a.array("body_J_rate", J_rate_.data(), 9);
+  a.flag("body_deforming", deforming_);
+  a.value("body_cvode_steps", steps_);
+  if (!a.restoring()) return;
+  for (const EventHit& h : history) {
+    t_ = h.time;
+    state_ = h.state;
+    advancing_ = true;
+    run_actions({h});
+    advancing_ = false;
+  }
+  state_ = s;
+  t_ = t;
+  J_ = J;
+  J_inv_ = J_inv;
+  cvode_.reset();
+}
+
 void RigidBody::add_event(const EventSpec& e) {
   // CVODE's root functions are fixed while it integrates (reset below).
   if (advancing_) throw std::logic_error("rigid body: an event action cannot add events");

@@ -26,6 +26,8 @@
 
 #include <Eigen/Dense>
 
+#include "lbm/state.hpp"
+
 namespace leap::body {
 
 struct RigidBodyState {
@@ -104,6 +106,11 @@ class RigidBody {
   Eigen::Vector3d angular_velocity() const;  // rad/s, world frame
   double kinetic_energy() const;             // J
   long cvode_steps() const { return steps_; }
+  // Checkpoints (lbm/state.hpp): the state, time, inertia and CVODE's step count. On a restore the
+  // actions of the events in `history` (in order) run again first, so that the prescribed axes they
+  // switched are switched again, then the state is set; CVODE starts afresh from it, as it does
+  // after every step (CVodeReInit).
+  void state(lbm::StateArchive& a, const std::vector<EventHit>& history);
 
   // The constrained right-hand side, public for tests: y = (x, q (w, x, y, z), P, L), 13 values.
   void derivative(double t, const double* y, double* dy, const LoadFn& loads) const;

@@ -109,12 +109,27 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
       }
 }
 
-void BodyOutput::open(const std::filesystem::path& dir) {
-  series_.open(dir / "body.csv");
-  series_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
-             "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n";
+void BodyOutput::open(const std::filesystem::path& dir, std::optional<long> after) {
+  if (after) {
+    truncate_rows_after(dir / "body.csv", *after);
+    series_.open(dir / "body.csv", std::ios::app);
+  } else {
+    series_.open(dir / "body.csv");
+    series_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
+               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n";
+  }
+  if (!series_) throw std::runtime_error("cannot write " + (dir / "body.csv").string());
   events_file_.open(dir / "events.csv");
   events_file_ << "event,time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n";
+  for (const auto& h : events_) write_event(h, mass_);
+  events_file_.flush();
+  if (!events_file_) throw std::runtime_error("cannot write " + (dir / "events.csv").string());
+}
+
+void BodyOutput::write_event(const body::EventHit& h, double mass) {
+  if (!events_file_) return;
+  events_file_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", h.name, h.time, h.state.x[0], h.state.x[1],
+                              h.state.x[2], h.state.P[0] / mass, h.state.P[1] / mass, h.state.P[2] / mass);
   events_file_.flush();
 }
 
@@ -123,13 +138,52 @@ void BodyOutput::record(const body::Loads& loads, const std::vector<body::EventH
   force_sum_ += loads.force;
   torque_sum_ += loads.torque;
   ++load_steps_;
+  mass_ = mass;
   for (const auto& h : hits) {
     events_.push_back(h);
-    if (events_file_) {
-      events_file_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n", h.name, h.time, h.state.x[0],
-                                  h.state.x[1], h.state.x[2], h.state.P[0] / mass, h.state.P[1] / mass, h.state.P[2] / mass);
-      events_file_.flush();
+    write_event(h, mass);
+  }
+}
+
+void BodyOutput::state(lbm::StateArchive& a) {
+  a.array("load_force", last_.force.data(), 3);
+  a.array("load_torque", last_.torque.data(), 3);
+  a.array("load_force_sum", force_sum_.data(), 3);
+  a.array("load_torque_sum", torque_sum_.data(), 3);
+  a.value("load_steps", load_steps_);
+  a.value("event_mass", mass_);
+  // The events: names as character codes separated by newlines, times, and 13 state values each.
+  std::vector<double> names, times, states;
+  for (const auto& h : events_) {
+    names.insert(names.end(), h.name.begin(), h.name.end());
+    names.push_back('\n');
+    times.push_back(h.time);
+    const auto& s = h.state;
+    for (double v : {s.x[0], s.x[1], s.x[2], s.q.w(), s.q.x(), s.q.y(), s.q.z(), s.P[0], s.P[1], s.P[2], s.L[0], s.L[1], s.L[2]})
+      states.push_back(v);
+  }
+  a.vector("event_names", names);
+  a.vector("event_times", times);
+  a.vector("event_states", states);
+  if (!a.restoring()) return;
+  events_.clear();
+  std::string name;
+  std::size_t k = 0;
+  for (double c : names) {
+    if (c != '\n') {
+      name += char(c);
+      continue;
     }
+    if (k >= times.size() || 13 * (k + 1) > states.size()) throw std::runtime_error("checkpoint: inconsistent event history");
+    body::EventHit h{name, times[k], {}};
+    const double* v = states.data() + 13 * k;
+    h.state.x = body::Vec3(v[0], v[1], v[2]);
+    h.state.q = Eigen::Quaterniond(v[3], v[4], v[5], v[6]);
+    h.state.P = body::Vec3(v[7], v[8], v[9]);
+    h.state.L = body::Vec3(v[10], v[11], v[12]);
+    events_.push_back(h);
+    name.clear();
+    ++k;
   }
 }
 

@@ -10,11 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "body/coupling.hpp"
 #include "case_spec.hpp"
+#include "lbm/state.hpp"
 #include "units.hpp"
 
 namespace leap::drivers {
@@ -38,7 +40,12 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
 class BodyOutput {
  public:
   explicit BodyOutput(const BodySpec& spec) : first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {}
-  void open(const std::filesystem::path& dir);
+  // New files; or, continuing from step `after` (a restart), body.csv cut back to that step and
+  // events.csv written anew from the restored events.
+  void open(const std::filesystem::path& dir, std::optional<long> after = std::nullopt);
+  // Checkpoints: the load sums since the last row and the events passed.
+  void state(lbm::StateArchive& a);
+  const std::vector<body::EventHit>& events() const { return events_; }
   // After each step: the load it applied and the events it passed.
   void record(const body::Loads& loads, const std::vector<body::EventHit>& hits, double mass);
   void write_series(long step, double t, const body::Coupling& coupling);
@@ -57,8 +64,10 @@ class BodyOutput {
   // while the mean over all steps was 1.36 (the same sphere fixed in a stream: 1.30).
   body::Vec3 force_sum_ = body::Vec3::Zero(), torque_sum_ = body::Vec3::Zero();
   long load_steps_ = 0;
+  void write_event(const body::EventHit& h, double mass);
   std::vector<body::EventHit> events_;
   std::ofstream series_, events_file_;
+  double mass_ = 0;  // of the events' velocities
   BodyEventSpec first_event_;
 };
 

@@ -46,11 +46,7 @@ class H5Archive final : public lbm::StateArchive {
     v = long(x);
   }
   void value(const std::string& name, double& v) override { array(name, &v, 1); }
-  void text(const std::string& name, std::string& s) {
-    std::vector<double> codes(s.begin(), s.end());
-    vector(name, codes);
-    s.assign(codes.begin(), codes.end());
-  }
+  bool restoring() const override { return !writing_; }
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
@@ -102,6 +98,7 @@ void run_state(H5Archive& a, RunLoopState& r) {
     steps.push_back(double(s));
     times.push_back(t);
   }
+  a.array("pinch_off", r.pinch_off.data(), r.pinch_off.size());
   a.vector("snapshot_steps", steps);
   a.vector("snapshot_times", times);
   r.snapshots.clear();

@@ -8,6 +8,7 @@
 // A checkpoint is written to a temporary file, flushed to disk, then renamed into place, so that a
 // crash or a full disk never leaves a partial file under a checkpoint's name, and the last good
 // checkpoint stays; the newest `keep` are kept.
+#include <array>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -30,6 +31,7 @@ struct RunLoopState {
   double time = 0;
   double mass0 = 0, phase_volume0 = 0;  // the diagnostics at step 0 (summary.json's drifts)
   std::vector<std::pair<long, double>> snapshots;  // (step, time) of the field snapshots written
+  std::array<double, 5> pinch_off{0, 0, 0, 0, 0};   // PinchOffDetector::saved()
 };
 
 // Writes DIR/checkpoint_<step>.h5 and removes all but the newest `keep`; returns the file. Throws

@@ -25,8 +25,9 @@ class Model {
   virtual std::string description() const = 0;
   // What the initialisation did beyond the case file's fields (printed before the run), or "".
   virtual std::string start_note() const { return ""; }
-  // Models with an immersed body: its outputs (body.csv, events.csv) go to this directory.
-  virtual void open_outputs(const std::filesystem::path& /*dir*/) {}
+  // Models with an immersed body: its outputs (body.csv, events.csv) go to this directory; a
+  // restart continues them after step `after`.
+  virtual void open_outputs(const std::filesystem::path& /*dir*/, std::optional<long> /*after*/) {}
   // Called at each output of the time series.
   virtual void write_series(long /*step*/, double /*time*/) {}
   // The "body" object of summary.json, or "" when there is none.
@@ -44,9 +45,8 @@ class Model {
   virtual std::string failure() const { return ""; }
   // Per-pass wall times of the step (leap bench): enable (or restart), step, then read (name,
   // seconds per step); empty where the model does not time its passes.
-  // Checkpoints: the solver's state (lbm/state.hpp); why this model has none yet, or "".
+  // Checkpoints: everything the next step reads (lbm/state.hpp).
   virtual void state(lbm::StateArchive& a) = 0;
-  virtual std::string no_checkpoint() const { return ""; }
   virtual void enable_pass_times() {}
   virtual std::vector<std::pair<std::string, double>> pass_seconds_per_step() const { return {}; }
 };

@@ -80,8 +80,8 @@ class TwoPhaseModel final : public Model {
     output_->record(loads, hits, body_->dynamics().mass());
     if (failure_.empty()) failure_ = body_outside_domain(*body_, coupling_->grid());
   }
-  void open_outputs(const std::filesystem::path& dir) override {
-    if (output_) output_->open(dir);
+  void open_outputs(const std::filesystem::path& dir, std::optional<long> after) override {
+    if (output_) output_->open(dir, after);
   }
   void write_series(long step, double time) override {
     if (output_) output_->write_series(step, time, *coupling_);
@@ -133,11 +133,14 @@ class TwoPhaseModel final : public Model {
   }
 
   std::size_t cells() const override { return solver_.block().interior_cells(); }
-  void state(lbm::StateArchive& a) override { solver_.state(a); }
-  std::string no_checkpoint() const override {
-    return coupling_ ? "checkpoints of a case with a [body] are not implemented yet (the body's ODE, event and output "
-                       "state are not saved)"
-                     : "";
+  // With a body also its dynamics, the inside fluid and its outputs' sums and events (the events
+  // first: a restore runs their actions again).
+  void state(lbm::StateArchive& a) override {
+    solver_.state(a);
+    if (!coupling_) return;
+    output_->state(a);
+    coupling_->state(a, output_->events());
+    a.text("failure", failure_);
   }
   void enable_pass_times() override { solver_.enable_pass_times(); }
   std::vector<std::pair<std::string, double>> pass_seconds_per_step() const override {

@@ -152,9 +152,6 @@ void FieldWriter::restore(const std::vector<std::pair<long, double>>& s) {
   write_xdmf();
 }
 
-namespace {
-// Keeps the header and comment lines of a CSV file and its rows whose first column is at most
-// `last`; the rest is dropped. Throws when the file cannot be read or rewritten.
 void truncate_rows_after(const std::filesystem::path& file, long last) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("restart: cannot read " + file.string() + " to continue it");
@@ -174,7 +171,6 @@ void truncate_rows_after(const std::filesystem::path& file, long last) {
   out << kept;
   if (!out.flush()) throw std::runtime_error("restart: cannot rewrite " + file.string());
 }
-}  // namespace
 
 SeriesWriter::SeriesWriter(const std::filesystem::path& file, bool two_phase, std::optional<long> after)
     : two_phase_(two_phase) {

@@ -38,6 +38,11 @@ class FieldWriter {
   std::vector<Snapshot> snapshots_;
 };
 
+// Keeps the header and comment lines of a CSV file and its rows whose first column (the step) is at
+// most `last`; drops the rest (a restart: rows a killed run wrote after its checkpoint). Throws
+// when the file cannot be read or rewritten.
+void truncate_rows_after(const std::filesystem::path& file, long last);
+
 class SeriesWriter {
  public:
   // A new file; or, continuing a run from step `after` (a restart), the file's rows up to that

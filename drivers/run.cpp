@@ -160,8 +160,6 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
 
   auto model = make_model(c, conv);
   const bool checkpoints = c.checkpoint_every > 0 || c.checkpoint_wall > 0;
-  if (const std::string why = model->no_checkpoint(); !why.empty() && (checkpoints || restart))
-    throw CaseError(c.file.string() + ": [output] checkpoint_every / checkpoint_wall, --restart: " + why);
   const CheckpointCase identity = checkpoint_case(c, u, *model);
   RunLoopState resumed;
   if (restart) {
@@ -169,7 +167,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     log.print(fmt::format("restart     from {} at step {}, t = {:.6g} s\n", restart_file.string(), resumed.step, resumed.time));
   }
   if (const std::string note = model->start_note(); !note.empty() && !restart) log.print(note);
-  model->open_outputs(out);
+  model->open_outputs(out, restart ? std::optional<long>(resumed.step) : std::nullopt);
   const lbm::Faces faces = lattice_faces(c, u);
   const BlowUpGuard guard(c, *model);
   PinchOffDetector pinch(c, *model);
@@ -185,6 +183,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     d0.mass = resumed.mass0;
     d0.phase_volume = resumed.phase_volume0;
     fields.restore(resumed.snapshots);
+    pinch.restore(resumed.pinch_off);
   }
   model->fields(field);
   Diagnostics last = measure(field, c, u, faces);
@@ -202,7 +201,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     model->fields(field);
     last = measure(field, c, u, faces);
     if (const std::string bad = guard.check(n, n * u.dt, last); !bad.empty()) return bad;
-    RunLoopState st{n, n * u.dt, d0.mass, d0.phase_volume, fields.snapshots()};
+    RunLoopState st{n, n * u.dt, d0.mass, d0.phase_volume, fields.snapshots(), pinch.saved()};
     const auto path = write_checkpoint(checkpoint_dir, identity, st, *model, c.checkpoint_keep);
     last_checkpoint_wall = Clock::now();
     log.print(fmt::format("checkpoint  step {}, t = {:.6g} s: {}\n", n, n * u.dt, path.string()));
@@ -238,9 +237,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     progress.after_step(n, stepping, last);
     const bool wall_due =
         c.checkpoint_wall > 0 && std::chrono::duration<double>(Clock::now() - last_checkpoint_wall).count() >= c.checkpoint_wall;
-    const bool can_checkpoint = model->no_checkpoint().empty();
-    if ((checkpoints && (sched.due(n, c.checkpoint_every) || wall_due) && n < sched.total) ||
-        (signals.received() && can_checkpoint)) {
+    if ((checkpoints && (sched.due(n, c.checkpoint_every) || wall_due) && n < sched.total) || signals.received()) {
       r.message = checkpoint();
       if (!r.message.empty()) {
         r.status = "blow_up";
@@ -260,13 +257,10 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   if (!r.message.empty()) log.print("error       " + r.message + "\n");
   log.print(fmt::format("done        {} steps, t = {:.6g} s, wall {:.2f} s, {:.2f} MLUPS (solver), status {}\n", n,
                         n * u.dt, r.wall, r.mlups, r.status));
-  if (stopped_by && model->no_checkpoint().empty())
+  if (stopped_by)
     log.print(fmt::format("stopped     by {} after step {}; continue with: leap run {}{} --restart latest\n",
                           stopped_by == SIGINT ? "SIGINT" : "SIGTERM", n, case_dir.string(),
                           opt.output ? " -o " + opt.output->string() : std::string()));
-  else if (stopped_by)
-    log.print(fmt::format("stopped     by {} after step {}, without a checkpoint: {}\n", stopped_by == SIGINT ? "SIGINT" : "SIGTERM",
-                          n, model->no_checkpoint()));
   const double rss = double(resident_bytes()), peak = double(peak_resident_bytes()), cells = double(model->cells());
   log.print(fmt::format("memory      resident {:.3g} GB = {:.0f} B/cell (estimate {:.0f}); peak {:.3g} GB (estimate {:.3g})\n",
                         rss / 1e9, rss / cells, storage_per_cell(c).bytes_per_cell, peak / 1e9, need.total / 1e9));

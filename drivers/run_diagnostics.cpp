@@ -48,12 +48,19 @@ void PinchOffDetector::at_series(double t, const Diagnostics& d, Log& log) {
   for (const auto& a : d.air_components)
     if (double(a.cells) >= 0.25 * ref->volume_cells) ++big;
   if (big < 2) return;
-  found_ = JsonObject();
-  time_ = t - ref->event_time;
-  depth_ = ref->event_level - ref->position[std::size_t(ref->event_axis)];
-  found_->add("pinch_off_time", time_).add("depth_at_pinch_off", depth_).add("simulation_time_s", t).add("air_components", big);
+  restore({1.0, t - ref->event_time, ref->event_level - ref->position[std::size_t(ref->event_axis)], t, double(big)});
   log.print(fmt::format("pinch-off   at t = {:.6g} s ({:.6g} s after the first event), depth {:.6g} m, {} air components\n", t,
                         time_, depth_, big));
+}
+
+void PinchOffDetector::restore(const std::array<double, 5>& v) {
+  if (v[0] == 0) return;
+  time_ = v[1];
+  depth_ = v[2];
+  sim_time_ = v[3];
+  components_ = long(v[4]);
+  found_ = JsonObject();
+  found_->add("pinch_off_time", time_).add("depth_at_pinch_off", depth_).add("simulation_time_s", sim_time_).add("air_components", components_);
 }
 
 void PinchOffDetector::summary(JsonObject& s) const {

@@ -48,12 +48,16 @@ class PinchOffDetector {
   PinchOffDetector(const CaseSpec& c, const Model& m) : model_(m), active_(c.body && c.two_phase && !c.two_phase->one_fluid) {}  // water and air
   void at_series(double t, const Diagnostics& d, Log& log);
   void summary(JsonObject& s) const;
+  // Checkpoints: whether it was found, its time, depth, simulation time and air components.
+  std::array<double, 5> saved() const { return {found_ ? 1.0 : 0.0, time_, depth_, sim_time_, double(components_)}; }
+  void restore(const std::array<double, 5>& v);
 
  private:
   const Model& model_;
   bool active_;
   std::optional<JsonObject> found_;
-  double time_ = 0, depth_ = 0;
+  double time_ = 0, depth_ = 0, sim_time_ = 0;
+  long components_ = 0;
 };
 
 // The progress line: step, simulated time, MLUPS and ETA, every second on a terminal, every 10 s

@@ -158,11 +158,26 @@ class AllenCahn {
     apply_solid_ghosts();
   }
 
-  // Checkpoints (lbm/state.hpp): the populations and phi with its ghosts. A body's wetting cells
-  // are not included (they are set again by each step's placement; body cases have no checkpoints yet).
+  // Checkpoints (lbm/state.hpp): the populations and phi with its ghosts, phi as the populations
+  // carry it: in a body's wetting cells the transported value, which the next placement puts back
+  // before it sets the new wetting values (set_solid_ghosts), so a restore starts with no wetting
+  // cells of its own.
   void state(lbm::StateArchive& a) {
     h_.state(a, "h");
+    std::vector<double> wetting(solid_ghosts_.size());
+    for (std::size_t k = 0; k < solid_ghosts_.size(); ++k) {
+      wetting[k] = phi_[solid_ghosts_[k].cell];
+      phi_[solid_ghosts_[k].cell] = transported_[k];
+    }
     a.array("phi", phi_.data(), phi_.size());
+    if (a.restoring()) {
+      solid_ghosts_.clear();
+      E_.clear();
+      transported_.clear();
+      probe_.clear();
+      return;
+    }
+    for (std::size_t k = 0; k < solid_ghosts_.size(); ++k) phi_[solid_ghosts_[k].cell] = wetting[k];
   }
 
  private:

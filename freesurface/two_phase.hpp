@@ -233,13 +233,17 @@ class TwoPhase {
   }
 
   // Checkpoints (lbm/state.hpp): both lattices, phi, u^n and the kernel's second velocity array
-  // (its ghost entries are read before they are written again), and the step count.
+  // (its ghost entries are read before they are written again), the step count, and with a body
+  // the density's phase field.
   void state(lbm::StateArchive& a) {
     phase_.state(a);
     g_.state(a, "g");
     a.array("u", u_.data(), u_.size());
     a.array("u_next", u_next_.data(), u_next_.size());
     a.value("steps", steps_);
+    if (!solid_) return;
+    a.vector("phi_rho", phi_rho_);  // the density's phase field near a wetting body (read by the next placement)
+    a.flag("separate_density", separate_density_);
   }
 
   // Wall time per pass, summed over the steps since enable_pass_times() (leap bench).

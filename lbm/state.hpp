@@ -19,6 +19,12 @@ class StateArchive {
   virtual void vector(const std::string& name, std::vector<double>& v) = 0;
   virtual void value(const std::string& name, long& v) = 0;
   virtual void value(const std::string& name, double& v) = 0;
+  virtual bool restoring() const = 0;  // filling the state (a restart), not saving it
+  void text(const std::string& name, std::string& s) {
+    std::vector<double> codes(s.begin(), s.end());
+    vector(name, codes);
+    s.assign(codes.begin(), codes.end());
+  }
   void flag(const std::string& name, bool& b) {
     long v = b ? 1 : 0;
     value(name, v);

@@ -58,5 +58,10 @@ add_test(NAME output.restart_two_phase_float
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
           two_phase_float ${CMAKE_CURRENT_SOURCE_DIR}/data/still_box 300 ${LEAP_RESTART_TWO_PHASE}
           --set "lattice.precision=\"float\"")
+# Water, air and a free body (the sphere entry, coarse): its state, the inside fluid, the event passed
+# before the SIGTERM checkpoint (its action replayed), body.csv and events.csv.
+add_test(NAME output.restart_two_phase_body
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
+          two_phase_body ${CMAKE_SOURCE_DIR}/validation/sphere_entry 200 --set domain.dx=0.003)
 set_tests_properties(output.restart_single_phase output.restart_two_phase output.restart_two_phase_float
-                     PROPERTIES LABELS output TIMEOUT 300)
+                     output.restart_two_phase_body PROPERTIES LABELS output TIMEOUT 300)

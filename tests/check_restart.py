@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Kill-and-restart: a run killed with SIGKILL at a random moment after a checkpoint, then continued
 with `leap run --restart latest`, must reproduce the uninterrupted run bit for bit (every field
-snapshot, series.csv, fields.xdmf). Also: SIGTERM stops after a checkpoint with exit 143 and the
+snapshot, series.csv, fields.xdmf, and with a body body.csv and events.csv). Also: SIGTERM stops after a checkpoint with exit 143 and the
 run continues from it bitwise; a checkpoint that does not match the case is refused with exit 2.
 
 usage: check_restart.py LEAP OUT_DIR NAME CASE_DIR STEPS [--set KEY=VALUE ...]
@@ -57,10 +57,11 @@ def same_run(a, b, what):
             for k in x.attrs:
                 if np.asarray(x.attrs[k]).tobytes() != np.asarray(y.attrs[k]).tobytes():
                     failures.append("%s: %s attribute %s differs" % (what, f, k))
-    for f in ("series.csv", "fields.xdmf"):
+    logs = [f for f in ("series.csv", "fields.xdmf", "body.csv", "events.csv") if os.path.exists(os.path.join(a, f))]
+    for f in logs:
         if open(os.path.join(a, f), "rb").read() != open(os.path.join(b, f), "rb").read():
             failures.append("%s: %s differs" % (what, f))
-    print("%s: compared %d snapshots, series.csv and fields.xdmf" % (what, len(fa)))
+    print("%s: compared %d snapshots, %s" % (what, len(fa), ", ".join(logs)))
 
 
 def wait_for_checkpoint(proc, target):

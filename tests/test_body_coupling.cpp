@@ -219,7 +219,7 @@ TEST(BodyCoupling, SeriesRowsCarryTheMeanLoadSinceTheRowBefore) {
   auto model = make_model(c, v);
   const fs::path out = dir / "out";
   fs::create_directories(out);
-  model->open_outputs(out);
+  model->open_outputs(out, std::nullopt);
   model->write_series(0, 0.0);
   const int every = 10, rows = 12;
   std::vector<double> mean, last;
