@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <hdf5.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +30,22 @@ struct QuietHdf5 {
   ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
+// An HDF5 group, closed when it goes out of scope (also on an exception: a group left open when its
+// file closes makes the library's exit handler crash).
+class Group {
+ public:
+  explicit Group(hid_t id) : id_(id) {}
+  ~Group() {
+    if (id_ >= 0) H5Gclose(id_);
+  }
+  Group(const Group&) = delete;
+  Group& operator=(const Group&) = delete;
+  hid_t id() const { return id_; }
+
+ private:
+  hid_t id_;
+};
+
 // The checkpoint's datasets: every array and value of the state, 1-D, in groups /case, /run, /state.
 class H5Archive final : public lbm::StateArchive {
  public:
@@ -50,7 +67,7 @@ class H5Archive final : public lbm::StateArchive {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    if (writing_) throw std::runtime_error(fmt::format("cannot write checkpoint {}: {}", file_, what));
+    if (writing_) throw std::runtime_error(fmt::format("cannot write checkpoint {}: {}", file_, what));  // the .tmp file
     throw CaseError(fmt::format("checkpoint {}: {}", file_, what));
   }
   std::size_t stored_size(const std::string& name) const {
@@ -85,6 +102,18 @@ class H5Archive final : public lbm::StateArchive {
   hid_t group_;
   bool writing_;
   std::string file_;
+};
+
+// Counts the bytes a state would take (the free-space check before a checkpoint is written).
+class SizeArchive final : public lbm::StateArchive {
+ public:
+  void array(const std::string&, double*, std::size_t n) override { bytes += 8.0 * double(n); }
+  void array(const std::string&, float*, std::size_t n) override { bytes += 4.0 * double(n); }
+  void vector(const std::string&, std::vector<double>& v) override { bytes += 8.0 * double(v.size()); }
+  void value(const std::string&, long&) override { bytes += 8; }
+  void value(const std::string&, double&) override { bytes += 8; }
+  bool restoring() const override { return false; }
+  double bytes = 0;
 };
 
 // The run loop's state and the case's identity, through the same archive (so write and read agree).
@@ -159,7 +188,24 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create the checkpoint directory " + dir.string() + ": " + ec.message());
   const std::filesystem::path final_path = dir / file_name(r.step), tmp = dir / (file_name(r.step) + ".tmp");
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // Room for it first: HDF5 does not recover from a write that fails half-way (an object left
+  // open after a failed close crashed its exit handler, measured on a full tmpfs). The estimate:
+  // the state's bytes, 2% and 64 kB for the run's state and HDF5's metadata (a 512-cell case's
+  // file: 6% over its state's bytes, measured).
+  {
+    SizeArchive size;
+    m.state(size);
+    const double need = 1.02 * (size.bytes + double(r.snapshots.size()) * 16) + 65536;
+    struct statvfs fs {};
+    if (::statvfs(dir.c_str(), &fs) == 0 && double(fs.f_bavail) * double(fs.f_frsize) < need)
+      throw std::runtime_error(fmt::format("cannot write checkpoint {}: it needs {:.3g} MB, the disk has {:.3g} MB free",
+                                           final_path.string(), need / 1e6, double(fs.f_bavail) * double(fs.f_frsize) / 1e6));
+  }
+  // Strong close: closing the file closes whatever a failed write left open in it.
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (file < 0) throw std::runtime_error("cannot create checkpoint " + tmp.string() + " (directory not writable?)");
   try {
     const auto group = [&](const char* name) {
@@ -169,18 +215,21 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     };
     CheckpointCase cc = c;
     RunLoopState rr = r;
-    hid_t g = group("case");
-    H5Archive ca(g, true, tmp.string());
-    case_state(ca, cc);
-    H5Gclose(g);
-    g = group("run");
-    H5Archive ra(g, true, tmp.string());
-    run_state(ra, rr);
-    H5Gclose(g);
-    g = group("state");
-    H5Archive sa(g, true, tmp.string());
-    m.state(sa);
-    H5Gclose(g);
+    {
+      const Group g(group("case"));
+      H5Archive ca(g.id(), true, tmp.string());
+      case_state(ca, cc);
+    }
+    {
+      const Group g(group("run"));
+      H5Archive ra(g.id(), true, tmp.string());
+      run_state(ra, rr);
+    }
+    {
+      const Group g(group("state"));
+      H5Archive sa(g.id(), true, tmp.string());
+      m.state(sa);
+    }
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot write checkpoint " + tmp.string() + ": flush failed");
     if (H5Fclose(file) < 0) {
       std::filesystem::remove(tmp, ec);
@@ -229,11 +278,12 @@ RunLoopState read_checkpoint(const std::filesystem::path& file, const Checkpoint
       if (g < 0) throw CaseError(fmt::format("checkpoint {}: no group {} (not a LEAP checkpoint?)", file.string(), name));
       return g;
     };
-    hid_t g = group("case");
     CheckpointCase got;
-    H5Archive ca(g, false, file.string());
-    case_state(ca, got);
-    H5Gclose(g);
+    {
+      const Group g(group("case"));
+      H5Archive ca(g.id(), false, file.string());
+      case_state(ca, got);
+    }
     const auto differ = [&](const char* what, const std::string& a, const std::string& b) {
       if (a != b)
         throw CaseError(fmt::format("checkpoint {} does not match the case: {} {} in the checkpoint, {} in the case",
@@ -246,14 +296,16 @@ RunLoopState read_checkpoint(const std::filesystem::path& file, const Checkpoint
     differ("body", got.body, expect.body);
     differ("dx", fmt::format("{:.17g} m", got.dx), fmt::format("{:.17g} m", expect.dx));
     differ("time step", fmt::format("{:.17g} s", got.dt), fmt::format("{:.17g} s", expect.dt));
-    g = group("run");
-    H5Archive ra(g, false, file.string());
-    run_state(ra, r);
-    H5Gclose(g);
-    g = group("state");
-    H5Archive sa(g, false, file.string());
-    m.state(sa);
-    H5Gclose(g);
+    {
+      const Group g(group("run"));
+      H5Archive ra(g.id(), false, file.string());
+      run_state(ra, r);
+    }
+    {
+      const Group g(group("state"));
+      H5Archive sa(g.id(), false, file.string());
+      m.state(sa);
+    }
   } catch (...) {
     H5Fclose(f);
     throw;

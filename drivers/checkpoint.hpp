@@ -1,13 +1,16 @@
 #pragma once
 // Checkpoints: the complete state of a run in one HDF5 file, from which `leap run --restart`
-// continues bit for bit (DESIGN: runs that survive). What a file holds:
+// continues bit for bit (docs/case-format.md, [output]). What a file holds:
 //  - /case: what must match the case to restart from it (grid, dx, dt, lattice, precision, model, body);
 //  - /run: the run loop's state (step, time, the first diagnostics that summary.json compares with,
 //    the snapshots written so far);
 //  - /state: the solver's arrays and values (lbm/state.hpp, each solver's state()).
 // A checkpoint is written to a temporary file, flushed to disk, then renamed into place, so that a
 // crash or a full disk never leaves a partial file under a checkpoint's name, and the last good
-// checkpoint stays; the newest `keep` are kept.
+// checkpoint stays; the newest `keep` are kept. Before writing, the free space is checked against
+// the state's size: HDF5 does not recover from a write that fails half-way (a known limit: a disk
+// that fills up during the write itself can still crash the program at its exit, the last good
+// checkpoint intact).
 #include <array>
 #include <filesystem>
 #include <string>

@@ -101,7 +101,7 @@ std::filesystem::path FieldWriter::write(long step, double time, const lbm::Flow
   write_attribute(file, "time", time);
   write_attribute(file, "step", double(step));
   write_attribute(file, "dx", units_.dx);
-  H5Fclose(file);
+  if (H5Fclose(file) < 0) throw std::runtime_error("HDF5: cannot write " + path.string() + " (disk full?)");
   snapshots_.push_back({step, time, rel});
   write_xdmf();
   return path;
@@ -136,6 +136,11 @@ void FieldWriter::write_xdmf() const {
   {
     std::ofstream o(tmp);
     o << s;
+    if (!o.flush()) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + tmp.string() + " (disk full or not writable?)");
+    }
   }
   std::filesystem::rename(tmp, xdmf_);
 }

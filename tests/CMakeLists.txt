@@ -65,3 +65,10 @@ add_test(NAME output.restart_two_phase_body
           two_phase_body ${CMAKE_SOURCE_DIR}/validation/sphere_entry 200 --set domain.dx=0.003)
 set_tests_properties(output.restart_single_phase output.restart_two_phase output.restart_two_phase_float
                      output.restart_two_phase_body PROPERTIES LABELS output TIMEOUT 300)
+
+# A failed write (a full disk: a small tmpfs, skipped where it cannot be mounted; a directory that
+# cannot be created) stops the run naming the file; the last good checkpoint stays and restarts.
+add_test(NAME output.write_failure
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_write_failure.py $<TARGET_FILE:leap>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_channel ${CMAKE_BINARY_DIR}/test-output/write_failure)
+set_tests_properties(output.write_failure PROPERTIES LABELS output TIMEOUT 120 SKIP_RETURN_CODE 77)
