@@ -116,6 +116,14 @@ class SizeArchive final : public lbm::StateArchive {
   double bytes = 0;
 };
 
+// f(archive) on the group `id` (opened or created by the caller), closed afterwards on every path.
+template <class F>
+void in_group(hid_t id, bool writing, const std::string& file, F f) {
+  const Group g(id);
+  H5Archive a(g.id(), writing, file);
+  f(a);
+}
+
 // The run loop's state and the case's identity, through the same archive (so write and read agree).
 void run_state(H5Archive& a, RunLoopState& r) {
   a.value("step", r.step);
@@ -215,21 +223,9 @@ std::filesystem::path write_checkpoint(const std::filesystem::path& dir, const C
     };
     CheckpointCase cc = c;
     RunLoopState rr = r;
-    {
-      const Group g(group("case"));
-      H5Archive ca(g.id(), true, tmp.string());
-      case_state(ca, cc);
-    }
-    {
-      const Group g(group("run"));
-      H5Archive ra(g.id(), true, tmp.string());
-      run_state(ra, rr);
-    }
-    {
-      const Group g(group("state"));
-      H5Archive sa(g.id(), true, tmp.string());
-      m.state(sa);
-    }
+    in_group(group("case"), true, tmp.string(), [&](H5Archive& a) { case_state(a, cc); });
+    in_group(group("run"), true, tmp.string(), [&](H5Archive& a) { run_state(a, rr); });
+    in_group(group("state"), true, tmp.string(), [&](H5Archive& a) { m.state(a); });
     if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot write checkpoint " + tmp.string() + ": flush failed");
     if (H5Fclose(file) < 0) {
       std::filesystem::remove(tmp, ec);
@@ -279,11 +275,7 @@ RunLoopState read_checkpoint(const std::filesystem::path& file, const Checkpoint
       return g;
     };
     CheckpointCase got;
-    {
-      const Group g(group("case"));
-      H5Archive ca(g.id(), false, file.string());
-      case_state(ca, got);
-    }
+    in_group(group("case"), false, file.string(), [&](H5Archive& a) { case_state(a, got); });
     const auto differ = [&](const char* what, const std::string& a, const std::string& b) {
       if (a != b)
         throw CaseError(fmt::format("checkpoint {} does not match the case: {} {} in the checkpoint, {} in the case",
@@ -296,16 +288,8 @@ RunLoopState read_checkpoint(const std::filesystem::path& file, const Checkpoint
     differ("body", got.body, expect.body);
     differ("dx", fmt::format("{:.17g} m", got.dx), fmt::format("{:.17g} m", expect.dx));
     differ("time step", fmt::format("{:.17g} s", got.dt), fmt::format("{:.17g} s", expect.dt));
-    {
-      const Group g(group("run"));
-      H5Archive ra(g.id(), false, file.string());
-      run_state(ra, r);
-    }
-    {
-      const Group g(group("state"));
-      H5Archive sa(g.id(), false, file.string());
-      m.state(sa);
-    }
+    in_group(group("run"), false, file.string(), [&](H5Archive& a) { run_state(a, r); });
+    in_group(group("state"), false, file.string(), [&](H5Archive& a) { m.state(a); });
   } catch (...) {
     H5Fclose(f);
     throw;
