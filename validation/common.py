@@ -17,15 +17,22 @@ BUILD_DIR = os.path.join(REPO_ROOT, "build")
 DEFAULT_LEAP = os.path.join(BUILD_DIR, "leap")
 DEFAULT_REPORT = os.path.join(VALIDATION_DIR, "report")
 RUNS_DIR = os.path.join(BUILD_DIR, "validation")
+PRECISION = None  # --precision: lattice.precision for every run, None for the case's own
+REFUSED = "leap refused the case (exit 2): "  # the line run_leap prints before it raises on bad input
 
 
 def parse_args(description):
     """The options every check.py takes."""
+    global PRECISION, RUNS_DIR
     p = argparse.ArgumentParser(description=description)
     p.add_argument("--leap", default=DEFAULT_LEAP, help="leap binary (default: build/leap)")
     p.add_argument("--quick", action="store_true", help="coarse, fast version (ctest)")
     p.add_argument("--report", default=DEFAULT_REPORT, help="directory for PNG plots and results JSON")
+    p.add_argument("--precision", choices=("double", "float"),
+                   help="lattice.precision of every run, into build/validation/<precision>/ (default: the case's)")
     args = p.parse_args()
+    if args.precision:
+        PRECISION, RUNS_DIR = args.precision, os.path.join(BUILD_DIR, "validation", args.precision)
     args.leap = os.path.abspath(args.leap)
     args.report = os.path.abspath(args.report)
     os.makedirs(args.report, exist_ok=True)
@@ -52,11 +59,16 @@ def toml_value(v):
 def run_leap(leap, case_dir, out_name, overrides=None, steps=None, until=None):
     """Runs `leap run` on a case directory into build/validation/<out_name>; returns (out_dir, summary).
 
-    overrides: {"section.key": python value}. Raises RuntimeError on a non-zero exit (2 bad input, 3 blow-up).
+    overrides: {"section.key": python value}; with --precision, lattice.precision too unless set there, and
+    the run goes to build/validation/<precision>/<out_name>. Raises RuntimeError on a non-zero exit (2 bad
+    input, 3 blow-up); on exit 2 it first prints REFUSED and leap's last line.
     """
+    overrides = dict(overrides or {})
+    if PRECISION:
+        overrides.setdefault("lattice.precision", PRECISION)
     out_dir = os.path.join(RUNS_DIR, out_name)
     cmd = [leap, "run", case_dir, "-o", out_dir]
-    for k, v in (overrides or {}).items():
+    for k, v in overrides.items():
         cmd += ["--set", "%s=%s" % (k, toml_value(v))]
     if steps is not None:
         cmd += ["--steps", str(int(steps))]
@@ -70,6 +82,8 @@ def run_leap(leap, case_dir, out_name, overrides=None, steps=None, until=None):
     wall = time.time() - t0
     if proc.returncode != 0:
         sys.stdout.write(proc.stdout[-4000:])
+        if proc.returncode == 2:
+            print(REFUSED + (proc.stdout.strip().splitlines() or [""])[-1], flush=True)
         raise RuntimeError("leap exited with %d: %s" % (proc.returncode, " ".join(cmd)))
     summary = read_summary(out_dir)
     print("  ran %-40s %7d steps  %6.1f s wall  %s" % (out_name, summary.get("steps", -1), wall, summary.get("status")))
@@ -180,8 +194,8 @@ class Results:
         return any(r["status"] == "FAIL" for r in self.records)
 
     def write(self):
-        out = dict(name=self.name, quick=self.quick, passed=not self.failed, wall_time_s=time.time() - self.t0,
-                   records=self.records, plots=self.plots)
+        out = dict(name=self.name, quick=self.quick, precision=PRECISION, passed=not self.failed,
+                   wall_time_s=time.time() - self.t0, records=self.records, plots=self.plots)
         path = os.path.join(self.report_dir, results_name(self.name, self.quick))
         with open(path, "w") as f:
             json.dump(out, f, indent=2)
