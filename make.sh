@@ -50,7 +50,9 @@ case "$cmd" in
     exec build/leap run "$case_dir" "$@" ;;
   test)
     build
-    ctest --test-dir build --output-on-failure -j "${LEAP_JOBS:-$(nproc)}"
+    # One test at a time: each runs OpenMP on every core; two at once on 2 cores took the suite from
+    # about 10 to 16 minutes (measured).
+    ctest --test-dir build --output-on-failure
     # Development checks: warnings are errors here (never in a user's build), in the native variant
     # (-march=native, with AVX-512 where the CPU has it) and in the sanitizer build.
     echo "make.sh: the native build (-march=native, warnings as errors) in build-native-check/"
