@@ -209,7 +209,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   };
 
   const StopSignals signals;
-  Progress progress(sched.total, u.dt, double(model->cells()));
+  Progress progress(sched.total, u.dt, double(model->cells()), resumed.step);
   const auto start = Clock::now();
   double stepping = 0;  // wall seconds spent in solver steps
   int stopped_by = 0;

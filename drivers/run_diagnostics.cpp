@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -77,8 +78,8 @@ std::string duration_text(double s) {
   return fmt::format("{}s", t);
 }
 
-Progress::Progress(long total, double dt, double cells)
-    : total_(total), dt_(dt), cells_(cells), tty_(isatty(STDOUT_FILENO)), start_(Clock::now()), last_print_(start_) {}
+Progress::Progress(long total, double dt, double cells, long first)
+    : total_(total), first_(first), dt_(dt), cells_(cells), tty_(isatty(STDOUT_FILENO)), start_(Clock::now()), last_print_(start_) {}
 
 void Progress::after_step(long n, double stepping, const Diagnostics& last) {
   const auto now = Clock::now();
@@ -86,10 +87,11 @@ void Progress::after_step(long n, double stepping, const Diagnostics& last) {
   if (!(since > (tty_ ? 1.0 : 10.0) || n == total_)) return;
   last_print_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
-  const double mlups = cells_ * n / stepping / 1e6;
+  const double done = double(std::max(n - first_, 1L));
+  const double mlups = cells_ * done / stepping / 1e6;
   const std::string line = fmt::format("step {}/{} ({:.1f}%)  t = {:.6g} s  {:.1f} MLUPS  max u_lat {:.4f}  ETA {}", n, total_,
                                        100.0 * n / total_, n * dt_, mlups, last.max_lattice_velocity,
-                                       duration_text(wall / n * (total_ - n)));
+                                       duration_text(wall / done * double(total_ - n)));
   std::cout << (tty_ ? "\r" : "") << line << (tty_ ? "   " : "\n") << std::flush;
 }
 

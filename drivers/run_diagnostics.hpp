@@ -65,12 +65,13 @@ class PinchOffDetector {
 class Progress {
  public:
   using Clock = std::chrono::steady_clock;
-  Progress(long total, double dt, double cells);
+  // first: the step the run starts from (a restart's checkpoint), for the rate and the ETA.
+  Progress(long total, double dt, double cells, long first = 0);
   void after_step(long n, double stepping_s, const Diagnostics& last);
   void finish() const;
 
  private:
-  long total_;
+  long total_, first_;
   double dt_, cells_;
   bool tty_;
   Clock::time_point start_, last_print_;
