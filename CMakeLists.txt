@@ -15,6 +15,8 @@ option(LEAP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 # compiler's new warning, or a false one in a library header, must not stop a user.
 option(LEAP_WERROR "Treat compiler warnings as errors" OFF)
 option(LEAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The fuzz targets of tests/fuzz/ (libFuzzer: needs clang; ./make.sh fuzz configures build-fuzz/).
+option(LEAP_FUZZ "Build the libFuzzer targets, everything instrumented (clang only)" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra)
@@ -34,6 +36,14 @@ if(LEAP_SANITIZE)
   # -g1: line tables for the sanitizers' stack traces, without the variable tracking of full -g,
   # which took most of the sanitizer build's time on the large kernel templates.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(LEAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LEAP_FUZZ needs clang (libFuzzer): cmake -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

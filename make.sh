@@ -8,6 +8,9 @@
 #                                                   tests under AddressSanitizer/UBSan)
 #   ./make.sh validate [NAME ...]                  (full validations, writes validation/report/)
 #   ./make.sh bench [leap bench options]          (built with -march=native in build-native/)
+#   ./make.sh fuzz                                 (libFuzzer with clang in build-fuzz/: the case reader
+#                                                   and the mesh loader, LEAP_FUZZ_RUNS inputs each,
+#                                                   default 1000000, both at once)
 # Environment: LEAP_CMAKE_ARGS (extra cmake arguments, e.g. -DLEAP_NATIVE=ON), LEAP_JOBS.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -18,7 +21,7 @@ PACKAGES=(cmake g++ make pkg-config libeigen3-dev libassimp-dev libhdf5-dev hdf5
 
 ensure_packages() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -75,7 +78,14 @@ case "$cmd" in
     cmake -S . -B build-native -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=OFF ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-native -j "${LEAP_JOBS:-$(nproc)}" --target leap
     exec build-native/leap bench "$@" ;;
+  fuzz)
+    # Debian's clang with its libFuzzer runtime; everything instrumented with ASan and UBSan.
+    ensure_packages clang libclang-rt-dev
+    cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+      -DLEAP_FUZZ=ON -DLEAP_WERROR=OFF >/dev/null
+    cmake --build build-fuzz -j "${LEAP_JOBS:-$(nproc)}" --target fuzz_case fuzz_mesh
+    exec /usr/bin/python3 tests/fuzz/run_fuzz.py build-fuzz "${LEAP_FUZZ_RUNS:-1000000}" ;;
   *)
-    echo "usage: ./make.sh {build|run [CASE_DIR] [options]|test|validate [NAME ...]|bench [options]}" >&2
+    echo "usage: ./make.sh {build|run [CASE_DIR] [options]|test|validate [NAME ...]|bench [options]|fuzz}" >&2
     exit 2 ;;
 esac

@@ -4,11 +4,14 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
+
+#include "mesh_readers.hpp"
 
 namespace leap::body {
 
@@ -48,31 +51,60 @@ Vec3 face_normal(const TriangleMesh& m, int f) {
 
 }  // namespace
 
-TriangleMesh load_mesh(const std::filesystem::path& file, double scale) {
-  if (!std::filesystem::exists(file)) throw MeshError(file.string() + ": no such file");
-  if (!(scale > 0) || !std::isfinite(scale)) throw MeshError(file.string() + ": the scale must be positive");
+namespace {
+
+// Any format that assimp reads, every mesh of the scene with its node transforms.
+RawMesh read_with_assimp(const std::filesystem::path& file) {
   Assimp::Importer importer;
   // No aiProcess_JoinIdenticalVertices: it also compares normals and texture coordinates, so an OBJ
-  // with per-face normals would stay split; LEAP welds by position below.
-  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  // with per-face normals would stay split; LEAP welds by position below. ValidateDataStructure
+  // first: an index out of range in the file made the later steps abort.
+  const aiScene* scene = nullptr;
+  try {
+    scene = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  } catch (const std::bad_alloc&) {  // a corrupt count in the header
+    throw MeshError(file.string() + ": assimp ran out of memory reading it (a corrupt element count?)");
+  } catch (const std::length_error&) {
+    throw MeshError(file.string() + ": assimp ran out of memory reading it (a corrupt element count?)");
+  }
   if (!scene || !scene->mRootNode) throw MeshError(file.string() + ": assimp cannot read it: " + importer.GetErrorString());
-  std::vector<Vec3> raw;
-  std::vector<std::array<int, 3>> raw_faces;
+  RawMesh raw;
   for (unsigned k = 0; k < scene->mNumMeshes; ++k) {
     const aiMesh* mesh = scene->mMeshes[k];
-    const int base = int(raw.size());
+    const int base = int(raw.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v)
-      raw.emplace_back(scale * double(mesh->mVertices[v].x), scale * double(mesh->mVertices[v].y),
-                       scale * double(mesh->mVertices[v].z));
+      raw.vertices.emplace_back(double(mesh->mVertices[v].x), double(mesh->mVertices[v].y), double(mesh->mVertices[v].z));
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
-      raw_faces.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
+      raw.faces.push_back({base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2])});
     }
   }
+  return raw;
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const std::filesystem::path& file, double scale) {
+  if (!std::filesystem::exists(file)) throw MeshError(file.string() + ": no such file");
+  if (!std::filesystem::is_regular_file(file)) throw MeshError(file.string() + ": not a regular file");
+  if (!(scale > 0) || !std::isfinite(scale)) throw MeshError(file.string() + ": the scale must be positive");
+  std::string ext = file.extension().string();
+  for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  RawMesh read = ext == ".stl"   ? read_stl(read_file_bytes(file), file.string())
+                 : ext == ".obj" ? read_obj(read_file_bytes(file), file.string())
+                                 : read_with_assimp(file);
+  std::vector<Vec3>& raw = read.vertices;
+  const std::vector<std::array<int, 3>>& raw_faces = read.faces;
+  for (Vec3& v : raw) v *= scale;
   if (raw_faces.empty()) throw MeshError(file.string() + ": no triangles in the file");
   Aabb box;
-  for (const Vec3& v : raw) box.add(v);
+  for (const Vec3& v : raw) {
+    // 1e100 m: beyond it the welding key, the face areas and the volume overflow.
+    if (!v.allFinite() || v.cwiseAbs().maxCoeff() > 1e100)
+      throw MeshError(file.string() + ": a vertex coordinate is not a finite number of sensible size (|x| <= 1e100)");
+    box.add(v);
+  }
   const double tol = 1e-9 * std::max((box.hi - box.lo).norm(), 1e-300);
   std::map<std::array<long long, 3>, int> index;
   std::vector<int> map(raw.size());
@@ -161,6 +193,16 @@ void require_closed(TriangleMesh& m, const std::string& what, std::string* note)
     throw MeshError(s.str());
   }
   const double V = mesh_mass_properties(m).volume;
+  Aabb box;
+  for (const Vec3& v : m.vertices) box.add(v);
+  const double diag = (box.hi - box.lo).norm();
+  // A closed surface can still enclose nothing: two copies of a sheet with opposite normals.
+  if (!(std::abs(V) > 1e-9 * diag * diag * diag)) {
+    std::ostringstream s;
+    s << what << ": the closed surface encloses no volume (" << V << " m^3 against a bounding-box diagonal of " << diag
+      << " m): a body needs a solid, not a doubled sheet";
+    throw MeshError(s.str());
+  }
   if (V < 0) {
     for (auto& f : m.faces) std::swap(f[1], f[2]);
     if (note) *note = what + ": the face normals pointed inwards; the faces were reversed";

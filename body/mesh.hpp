@@ -1,6 +1,6 @@
 #pragma once
-// Closed triangle meshes (DESIGN 4): read with assimp (STL, OBJ, PLY and whatever else assimp
-// reads), welded by position, checked for watertightness and orientation, mass properties by the
+// Closed triangle meshes (DESIGN 4): read (STL and OBJ by mesh_readers.hpp, PLY and whatever else
+// assimp reads by assimp), welded by position, checked for watertightness and orientation, mass properties by the
 // divergence theorem, and the signed distance to the surface from the closest triangle (a bounding
 // volume hierarchy) with its sign from the angle-weighted pseudonormal of the closest feature
 // (Baerentzen & Aanaes 2005, IEEE TVCG 11(3), 243: exact for a closed, consistently oriented
@@ -38,7 +38,8 @@ struct MeshTopology {
   int euler_characteristic() const { return vertices - edges + faces; }
 };
 
-// Reads a mesh file with assimp, every mesh of the scene with its node transforms, times scale;
+// Reads a mesh file (STL and OBJ by mesh_readers.hpp, any other format by assimp, every mesh of
+// its scene with its node transforms), times scale;
 // vertices at the same position (to 1e-9 of the bounding-box diagonal) are merged. Throws MeshError
 // naming the file when it cannot be read or holds no triangles.
 TriangleMesh load_mesh(const std::filesystem::path& file, double scale = 1.0);

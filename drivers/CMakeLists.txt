@@ -26,24 +26,24 @@ std::unique_ptr<Model> make_two_phase_@phase@_@hydro@_@REAL@(const CaseSpec& c, 
 ]=] @ONLY)
   list(APPEND instance_sources ${file})
 endforeach()
+# The case: reading and checking a case file, its unit conversion and its memory estimate, all that
+# `leap check` does before any compute (also the fuzz target of tests/fuzz/).
+add_library(leap_case case_spec.cpp memory.cpp toml_reader.cpp units.cpp)
+target_include_directories(leap_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(leap_case PUBLIC leap_lbm_base leap_body tomlplusplus::tomlplusplus fmt::fmt)
+
 add_library(leap_drivers
   bench.cpp
   body_case.cpp
-  case_spec.cpp
   checkpoint.cpp
   diagnostics.cpp
-  memory.cpp
   mesh_info.cpp
   model.cpp
   output.cpp
   run.cpp
   run_diagnostics.cpp
-  toml_reader.cpp
-  units.cpp
   ${instance_sources})
-target_include_directories(leap_drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(leap_drivers PUBLIC leap_lbm leap_freesurface leap_body tomlplusplus::tomlplusplus
-  fmt::fmt HDF5::HDF5 OpenMP::OpenMP_CXX)
+target_link_libraries(leap_drivers PUBLIC leap_case leap_lbm leap_freesurface HDF5::HDF5 OpenMP::OpenMP_CXX)
 target_compile_definitions(leap_drivers PRIVATE LEAP_ARCH_FLAGS="${LEAP_ARCH_FLAGS}")
 
 add_executable(leap main.cpp)

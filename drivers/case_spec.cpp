@@ -259,6 +259,8 @@ void read_domain(CaseReader& r, CaseSpec& c) {
       if (!((*size)[a] > 0) || std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n) || std::round(n) < 1)
         d.fail("size", fmt::format("each extent must be a positive whole multiple of dx ({:g} m / {:g} m = {:g})",
                                    (*size)[a], c.dx, n));
+      if (std::round(n) > 100000)  // the range of cells = [...]
+        d.fail("size", fmt::format("{:g} m / {:g} m = {:g} cells along an axis: at most 100000", (*size)[a], c.dx, n));
       c.cells[a] = int(std::round(n));
     }
   }

@@ -45,10 +45,15 @@ StorageEstimate storage_per_cell(const CaseSpec& c) {
   const double solid = c.body ? 8.0 * (1 + 1 + 3 + 3 + (body_pressure ? 2 : 0)) * pad : 0;
   e.bytes_per_cell = pop + phi + velocity + solid + flow_field;
   e.after_setup = solid + flow_field;
-  // The initial phi, p* and u (model_two_phase.hpp), and with surface tension the capillary start's
-  // solve (its right-hand side, solution and three conjugate-gradient vectors).
+  // The initial phi, p* and u (model_two_phase.hpp), and with gravity or the capillary start the
+  // start pressure's solve (freesurface/two_phase.hpp, capillary_pressure.hpp): a copy of p*, the
+  // density and the hydrostatic pressure, the solution, four conjugate-gradient vectors and the
+  // preconditioner.
   const TwoPhaseSpec* tp = c.two_phase ? &*c.two_phase : nullptr;
-  e.setup_temporaries = 5 * 8 + (tp && !tp->one_fluid && tp->capillary_start && tp->surface_tension > 0 ? 5 * 8 : 0);
+  const bool gravity = c.acceleration[0] != 0 || c.acceleration[1] != 0 || c.acceleration[2] != 0;
+  const bool balanced = tp && !tp->one_fluid &&
+                        ((tp->capillary_start && tp->surface_tension > 0) || (gravity && tp->heavy_density != tp->light_density));
+  e.setup_temporaries = 5 * 8 + (balanced ? 9 * 8 : 0);
   e.breakdown = fmt::format("populations {:.0f} + phi {:.0f} + velocity {:.0f}{} + output fields {:.0f}", pop, phi, velocity,
                             c.body ? fmt::format(" + body {:.0f}", solid) : std::string(), flow_field);
   return e;

@@ -85,22 +85,11 @@ double shape_distance(const ShapeSpec& s, const std::array<double, 3>& x) {
 
 }  // namespace
 
-lbm::Faces lattice_faces(const CaseSpec& c, const Units& u) {
-  lbm::Faces f;
-  for (int k = 0; k < 6; ++k) {
-    f[k].type = c.faces[k].type;
-    for (int a = 0; a < 3; ++a) f[k].velocity[a] = u.velocity_to_lattice(c.faces[k].velocity[a]);
-  }
-  return f;
-}
-
 double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x) {
   double d = -std::numeric_limits<double>::infinity();
   for (const ShapeSpec& s : tp.shapes) d = s.subtract ? std::min(d, -shape_distance(s, x)) : std::max(d, shape_distance(s, x));
   return d;
 }
-
-bool runs_two_phase_kernel(const CaseSpec& c) { return c.two_phase || c.body; }
 
 CaseSpec one_fluid_as_two_phase(const CaseSpec& c) {
   constexpr double kHuge = 1e30;

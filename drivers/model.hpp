@@ -54,14 +54,11 @@ class Model {
 // The physics a case runs. A case with one fluid ([fluid]) and a [body] runs the two-phase kernel
 // with phi = 1 everywhere and no phase-field transport, since the body coupling lives in the
 // two-phase solver: the choice is made here, and the case file's CaseSpec keeps saying one fluid.
+// (runs_two_phase_kernel, units.hpp).
 std::unique_ptr<Model> make_model(const CaseSpec& c, const Conversion& v);
-bool runs_two_phase_kernel(const CaseSpec& c);
 // The one-fluid case with a body as the two-phase kernel's case and conversion (water = air = the fluid).
 CaseSpec one_fluid_as_two_phase(const CaseSpec& c);
 Conversion one_fluid_as_two_phase(const Conversion& v);
-
-// The case's six faces in lattice units (types, and wall velocities converted with u).
-lbm::Faces lattice_faces(const CaseSpec& c, const Units& u);
 
 // Signed distance (m, positive inside the water) of the initial water region at x.
 double water_distance(const TwoPhaseSpec& tp, const std::array<double, 3>& x);

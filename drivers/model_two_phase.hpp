@@ -66,6 +66,9 @@ class TwoPhaseModel final : public Model {
       output_ = std::make_unique<BodyOutput>(*c.body);
     }
     one_fluid_ = tp.one_fluid;
+    const bool gravity = c.acceleration[0] != 0 || c.acceleration[1] != 0 || c.acceleration[2] != 0;
+    const bool capillary = tp.capillary_start && tp.surface_tension > 0;
+    balanced_forces_ = capillary && gravity ? "F_s + rho g" : capillary ? "F_s (surface tension)" : "rho g (gravity)";
   }
 
   // One time step of water and air with an immersed body (DESIGN 5); the diagnostics (stage 6)
@@ -155,8 +158,8 @@ class TwoPhaseModel final : public Model {
   std::string start_note() const override {
     const auto& r = solver_.capillary_start();
     if (r.iterations == 0) return "";
-    return fmt::format("pressure    balanced start: grad p = F_s (surface tension) in the least-squares sense, "
-                       "{} CG iterations, relative residual {:.1e}\n", r.iterations, r.relative_residual);
+    return fmt::format("pressure    start: grad p = {} in the least-squares sense weighted with 1/rho, "
+                       "{} CG iterations, relative residual {:.1e}\n", balanced_forces_, r.iterations, r.relative_residual);
   }
 
  private:
@@ -230,6 +233,7 @@ class TwoPhaseModel final : public Model {
   std::unique_ptr<BodyOutput> output_;
   std::string failure_;
   bool one_fluid_ = false;
+  std::string balanced_forces_;  // what the start pressure balances (start_note)
 };
 
 }  // namespace leap::drivers

@@ -10,8 +10,18 @@
 
 namespace leap::drivers {
 
+lbm::Faces lattice_faces(const CaseSpec& c, const Units& u) {
+  lbm::Faces f;
+  for (int k = 0; k < 6; ++k) {
+    f[k].type = c.faces[k].type;
+    for (int a = 0; a < 3; ++a) f[k].velocity[a] = u.velocity_to_lattice(c.faces[k].velocity[a]);
+  }
+  return f;
+}
+
 // Whether two bounce-back walls meet at an edge: the test of the solvers' wall floor
 // (lbm/wall_floor.hpp) on the faces they get (a velocity inlet or outlet is no wall there).
+
 static bool walls_meet(const CaseSpec& c, const Units& u) { return lbm::walls_meet(lattice_faces(c, u)); }
 
 // The laminar boundary-layer thickness on a body, about 5 L / sqrt(Re) with L the body's largest
@@ -71,8 +81,37 @@ static void refuse_unstable(const CaseSpec& c, const Conversion& v) {
   if (v.omega >= 2.0 || !(v.tau > 0.5)) refuse(c, "unstable parameters: tau must exceed 1/2");
 }
 
-// Water and air: the phase field's boundedness, the capillary time-step limit (refused beyond it),
-// the air's tau, the two-phase lattice-velocity limit.
+// The time step dt as the case's rule sets it: "dt <= 2e-4 s (tau <= 0.61)".
+static std::string time_step_bound(const CaseSpec& c, const Conversion& v, double dt) {
+  switch (c.dt_rule) {
+    case TimeStepRule::tau:
+      return fmt::format("dt <= {:.4g} s (tau <= {:.6g}; now {:.4g} s, tau = {:.6g})", dt, 0.5 + 3.0 * v.nu_lattice * dt / v.units.dt,
+                         v.units.dt, v.tau);
+    case TimeStepRule::lattice_velocity:
+      return fmt::format("dt <= {:.4g} s (lattice_velocity <= {:.4g}; now {:.4g} s, {:.4g})", dt,
+                         v.peak_lattice_velocity * dt / v.units.dt, v.units.dt, v.peak_lattice_velocity);
+    case TimeStepRule::dt: break;
+  }
+  return fmt::format("dt <= {:.4g} s (now {:.4g} s)", dt, v.units.dt);
+}
+
+// Whether the initial interface is level: water below planes normal to gravity, flat, and no body.
+static bool level_start(const CaseSpec& c) {
+  if (c.body || !c.two_phase) return false;
+  const double ga = std::sqrt(c.acceleration[0] * c.acceleration[0] + c.acceleration[1] * c.acceleration[1] +
+                              c.acceleration[2] * c.acceleration[2]);
+  for (const ShapeSpec& s : c.two_phase->shapes) {
+    if (s.type != ShapeSpec::Type::half_space || s.amplitude != 0) return false;
+    const double n = std::sqrt(s.vector[0] * s.vector[0] + s.vector[1] * s.vector[1] + s.vector[2] * s.vector[2]);
+    const double cosine = (s.vector[0] * c.acceleration[0] + s.vector[1] * c.acceleration[1] + s.vector[2] * c.acceleration[2]) / (n * ga);
+    if (std::abs(std::abs(cosine) - 1) > 1e-9) return false;
+  }
+  return true;
+}
+
+// Water and air: the phase field's boundedness, the capillary time-step limit and gravity on an
+// interface that is not level (refused beyond their bounds), the air's tau, the two-phase
+// lattice-velocity limit.
 static void check_two_phase(const CaseSpec& c, Conversion& v) {
   if (c.two_phase) {
     const double M = c.two_phase->mobility, W = c.two_phase->width;
@@ -82,14 +121,43 @@ static void check_two_phase(const CaseSpec& c, Conversion& v) {
                                        M, v.peak_lattice_velocity * W / 4));
     // Capillary time-step limit (Brackbill, Kothe & Zemach 1992, J. Comput. Phys. 100, 335):
     // dt < sqrt(rho_mean dx^3 / (2 pi sigma)), i.e. 2 pi sigma_lat / rho_mean < 1 in lattice units.
+    // Above density ratio 3000 a quarter of it (measured on the static drop, docs/two-phase.md:
+    // ratio 3000 ran at 0.75, ratio 10000 blew up at 0.38 and ran at 0.25). sigma_lat grows as dt^2.
     const double cap = 2 * M_PI * v.sigma_lattice / (0.5 * (1.0 + v.rho_light_lattice));
-    if (cap >= 1.0)
+    const double ratio = 1.0 / v.rho_light_lattice;
+    const double cap_limit = ratio > 3000 ? 0.25 : 1.0;
+    if (cap >= cap_limit)
       refuse(c, fmt::format("unstable parameters: surface tension {} N/m is {:.4g} in lattice units, beyond the capillary "
-                                  "time-step limit (2 pi sigma_lat / rho_mean = {:.3g} >= 1); reduce dt or [fluids] surface_tension",
-                                  c.two_phase->surface_tension, v.sigma_lattice, cap));
-    if (cap > 0.1)
+                            "time-step limit (2 pi sigma_lat / rho_mean = {:.3g} >= {}{}); {} satisfies it, "
+                            "or reduce [fluids] surface_tension",
+                            c.two_phase->surface_tension, v.sigma_lattice, cap, cap_limit,
+                            ratio > 3000 ? ", a quarter of the Brackbill bound above density ratio 3000" : "",
+                            time_step_bound(c, v, 0.99 * v.units.dt * std::sqrt(cap_limit / cap))));
+    if (cap > 0.1 * cap_limit)
       v.warnings.push_back(fmt::format("sigma_lat = {:.3g} is near the capillary time-step limit (2 pi sigma_lat / rho_mean = {:.3f}, "
-                                       "limit 1)", v.sigma_lattice, cap));
+                                       "limit {})", v.sigma_lattice, cap, cap_limit));
+    // Gravity on an interface that is not level (a drop, a bubble, a wave, a body that will cross
+    // it): measured on a rising bubble (R = 10 cells, W = 5, docs/two-phase.md), runs with
+    // g_lat sqrt(rho_water / rho_air) up to 1.1e-3 completed their 1000-2000 steps; at 1.18e-3 the
+    // bubble blew up after 1819 steps, from 1.6e-3 within 155-1568 (density ratios 100 to 3000, air
+    // tau 1.5 to 4). Refused above 1e-3; g_lat grows as dt^2. Level layers run far beyond it (1 at
+    // ratio 1000).
+    const double g = v.acceleration_lattice * std::sqrt(ratio);
+    if (c.two_phase->light_density < c.two_phase->heavy_density && g > 0 && !level_start(c)) {
+      constexpr double kGravityBound = 1.0e-3;
+      if (g > kGravityBound)
+        refuse(c, fmt::format("unstable parameters: gravity {:.4g} m/s^2 is {:.3g} in lattice units; with density ratio {:.0f} "
+                              "and an interface that is not level (a drop, a bubble, a wave or a body), g_lat sqrt(rho_water / "
+                              "rho_air) = {:.3g} is above {}, the bound measured on a rising bubble (docs/two-phase.md); "
+                              "{} satisfies it",
+                              std::sqrt(c.acceleration[0] * c.acceleration[0] + c.acceleration[1] * c.acceleration[1] +
+                                        c.acceleration[2] * c.acceleration[2]),
+                              v.acceleration_lattice, ratio, g, kGravityBound,
+                              time_step_bound(c, v, 0.99 * v.units.dt * std::sqrt(kGravityBound / g))));
+      if (g > 0.5 * kGravityBound)
+        v.warnings.push_back(fmt::format("g_lat sqrt(rho_water / rho_air) = {:.3g} is near its bound {} (an interface that is "
+                                         "not level under gravity, docs/two-phase.md)", g, kGravityBound));
+    }
     if (v.tau_light > 3.0)
       v.warnings.push_back(fmt::format("air tau = {:.3f} > 3: walls lose accuracy in the air; reduce dt", v.tau_light));
     if (v.peak_lattice_velocity > 0.05 * (1 + 1e-9))

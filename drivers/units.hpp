@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "case_spec.hpp"
+#include "lbm/boundary.hpp"
 #include "lbm/units.hpp"
 
 namespace leap::drivers {
@@ -27,6 +28,12 @@ struct Conversion {
 // Derives dt, tau and the lattice numbers; throws CaseError (file, line, key) when the
 // parameters cannot run stably, and collects warnings when a bound is near.
 Conversion derive_conversion(const CaseSpec& c);
+
+// Whether the case runs the two-phase kernel: water and air, or one fluid with a body (model.hpp).
+inline bool runs_two_phase_kernel(const CaseSpec& c) { return c.two_phase || c.body; }
+
+// The case's six faces in lattice units (types, and wall velocities converted with u).
+lbm::Faces lattice_faces(const CaseSpec& c, const Units& u);
 
 // The block printed at the start of every run and by `leap check`.
 std::string describe(const CaseSpec& c, const Conversion& v);

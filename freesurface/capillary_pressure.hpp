@@ -1,15 +1,24 @@
 #pragma once
-// The pressure that balances a force field at rest: grad p = F, solved in the least-squares sense
-// as the Poisson problem lap p = div F (the irrotational part of F). Used for the start of a
-// two-phase run: an initial drop carries its Laplace pressure from step 0 instead of building it
-// up through the artificial compressibility of the velocity-based scheme, whose start-up wave
-// (div u != 0) compresses the conservatively transported phi in the bulk (measured: phi = 0.979 at
-// the centre of an octant drop at R = 16 after 640 steps when started from p = 0).
-// Discretisation: 7-point Laplacian, face forces as the mean of the two cells; a periodic
-// direction wraps, any other face is a zero-flux (Neumann) face, so the problem is singular with
-// the constants as null space and the right-hand side is projected onto zero mean. Conjugate
-// gradients; the dot products are summed in fixed blocks in a fixed order, so the result does not
-// depend on the thread count.
+// The pressure that balances a force field at rest: grad p = F in the least-squares sense, the
+// Poisson problem lap p = div F (the irrotational part of F). Used for the start of a two-phase
+// run: an initial drop carries its Laplace pressure from step 0 instead of building it up through
+// the artificial compressibility of the velocity-based scheme, whose start-up wave (div u != 0)
+// compresses the conservatively transported phi in the bulk (measured: phi = 0.979 at the centre
+// of an octant drop at R = 16 after 640 steps when started from p = 0).
+// With a density field the least squares are weighted with 1/rho: p minimises the initial
+// acceleration's energy, sum (F - grad p)^2 / rho, and solves div((grad p - F) / rho) = 0, the
+// pressure of an incompressible fluid that starts from rest. Where the density varies along a level
+// of gravity (a bubble, a drop, a wavy surface), rho g is no gradient and the unweighted balance
+// leaves its residual where it costs least in force, in the air, as an acceleration of about
+// (rho_water / rho_air) g: it blew up a rising bubble at density ratio 1000 in two steps
+// (docs/two-phase.md). A base pressure (the hydrostatic column) can be given; the solution is then
+// the correction to it.
+// Discretisation: 7-point Laplacian, face forces as the mean of the two cells, face density the
+// mean of the two cells; a periodic direction wraps, any other face is a zero-flux (Neumann) face,
+// so the problem is singular with the constants as null space and the right-hand side is projected
+// onto zero mean. Conjugate gradients, preconditioned with the diagonal when weighted; the dot
+// products are summed in fixed blocks in a fixed order, so the result does not depend on the
+// thread count.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,10 +64,13 @@ inline double fixed_order_sum(const std::vector<double>& a) {
 
 }  // namespace detail
 
-// F: three components on the interior cells (x fastest), lattice units (dx = 1).
+// F: three components on the interior cells (x fastest), lattice units (dx = 1). density (optional):
+// rho per cell, weights 1 / rho; base (optional): a pressure already given, whose face differences
+// are taken off F (the result is the correction to it).
 inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::array<bool, 3>& periodic,
                                         std::array<std::vector<double>, 3> F, double tolerance = 1e-10,
-                                        int max_iterations = 5000) {
+                                        int max_iterations = 5000, const std::vector<double>* density = nullptr,
+                                        const std::vector<double>* base = nullptr) {
   const std::size_t N = std::size_t(n[0]) * n[1] * n[2];
   const std::ptrdiff_t stride[3] = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
   // Neighbour of cell k with coordinate q along axis a, step s = +-1; -1 where the face is a wall.
@@ -86,27 +98,47 @@ inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::
           out[k] = s;
         }
   };
-  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = -lap(x)
-    face_sum(y, [&](std::size_t k, std::size_t m, int, int) { return x[k] - x[m]; });
+  // Face weight: 1, or 1 / rho with the face density the mean of the two cells.
+  const auto beta = [&](std::size_t k, std::size_t m) { return density ? 2.0 / ((*density)[k] + (*density)[m]) : 1.0; };
+  auto apply = [&](const std::vector<double>& x, std::vector<double>& y) {  // y = -div(beta grad x)
+    face_sum(y, [&](std::size_t k, std::size_t m, int, int) { return beta(k, m) * (x[k] - x[m]); });
   };
-  // b = -div F with face values (F_k + F_m) / 2; zero flux through walls.
+  // b = -div(beta (F - grad base)) with face values (F_k + F_m) / 2; zero flux through walls.
   std::vector<double> b(N, 0.0);
   face_sum(b, [&](std::size_t k, std::size_t m, int a, int d) {
-    return -d * 0.5 * (F[std::size_t(a)][k] + F[std::size_t(a)][m]);
+    double f = 0.5 * (F[std::size_t(a)][k] + F[std::size_t(a)][m]);
+    if (base) f -= d * ((*base)[m] - (*base)[k]);
+    return -d * beta(k, m) * f;
   });
   for (auto& c : F) std::vector<double>().swap(c);  // not needed any more (peak memory of the set-up)
   const double mean_b = detail::fixed_order_sum(b) / double(N);
   for (double& v : b) v -= mean_b;
+  // Jacobi preconditioner (weighted only): the inverse of the diagonal, sum of the face weights.
+  std::vector<double> inv_diag;
+  if (density) {
+    inv_diag.assign(N, 0.0);
+    face_sum(inv_diag, [&](std::size_t k, std::size_t m, int, int) { return beta(k, m); });
+    for (double& v : inv_diag) v = v > 0 ? 1.0 / v : 0.0;
+  }
+  auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
+    if (!density) return;  // z is r
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) z[std::size_t(k)] = inv_diag[std::size_t(k)] * r[std::size_t(k)];
+  };
 
   PoissonResult res;
   res.p.assign(N, 0.0);
-  std::vector<double> r = b, d = b, Ad(N, 0.0);
   const double bb = detail::fixed_order_dot(b, b);
-  double rr = bb;
   if (bb == 0) return res;
+  std::vector<double> r = std::move(b), Ad(N, 0.0), z;  // the residual starts as b (peak memory: b is not kept)
+  if (density) z.assign(N, 0.0);
+  std::vector<double>& zr = density ? z : r;  // the preconditioned residual
+  precondition(r, zr);
+  std::vector<double> d = zr;
+  double rz = density ? detail::fixed_order_dot(r, zr) : bb;
   for (int it = 0; it < max_iterations; ++it) {
     apply(d, Ad);
-    const double alpha = rr / detail::fixed_order_dot(d, Ad);
+    const double alpha = rz / detail::fixed_order_dot(d, Ad);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) {
       res.p[std::size_t(k)] += alpha * d[std::size_t(k)];
@@ -116,10 +148,12 @@ inline PoissonResult balancing_pressure(const std::array<int, 3>& n, const std::
     res.iterations = it + 1;
     res.relative_residual = std::sqrt(rr_new / bb);
     if (res.relative_residual < tolerance) break;
-    const double beta = rr_new / rr;
-    rr = rr_new;
+    precondition(r, zr);
+    const double rz_new = density ? detail::fixed_order_dot(r, zr) : rr_new;
+    const double beta_cg = rz_new / rz;
+    rz = rz_new;
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) d[std::size_t(k)] = r[std::size_t(k)] + beta * d[std::size_t(k)];
+    for (std::ptrdiff_t k = 0; k < std::ptrdiff_t(N); ++k) d[std::size_t(k)] = zr[std::size_t(k)] + beta_cg * d[std::size_t(k)];
   }
   const double mean_p = detail::fixed_order_sum(res.p) / double(N);
   for (double& v : res.p) v -= mean_p;

@@ -170,14 +170,16 @@ class TwoPhase {
   const std::vector<double>& velocity() const { return u_; }  // padded, [a * cells + n]
 
   // phi, u (3 components) and p* on the interior cells, x fastest; g at equilibrium.
-  // With capillary_start and sigma > 0, the pressure that balances the initial surface-tension
-  // force (capillary_pressure.hpp) is added to p*, its constant chosen so that its mean over the
-  // light phase (phi < 1/2) is zero (over all cells when there is no light phase).
+  // The start pressure (add_balancing_pressure): p* becomes the pressure that balances gravity
+  // (with two densities) and, with capillary_start, the surface-tension force.
   void initialize(const std::vector<double>& phi, const std::vector<double>& ux, const std::vector<double>& uy,
                   const std::vector<double>& uz, const std::vector<double>& pstar_in) {
     phase_.initialize(phi);
     std::vector<double> pstar = pstar_in;
-    if (params_.capillary_start && params_.sigma > 0) add_capillary_pressure(phi, pstar);
+    const bool gravity = params_.rho_light != params_.rho_heavy &&
+                         (params_.gravity[0] != 0 || params_.gravity[1] != 0 || params_.gravity[2] != 0);
+    const bool capillary = params_.capillary_start && params_.sigma > 0;
+    if (gravity || capillary) add_balancing_pressure(phi, pstar, capillary);
     const lbm::Block& b = block_;
     const std::size_t cells = b.padded_cells();
     for (int z = 0; z < b.nz; ++z)
@@ -331,28 +333,40 @@ class TwoPhase {
                                p.viscosity == ViscosityInterpolation::harmonic_mu ? 1.0 : 0.0};
   }
 
-  void add_capillary_pressure(const std::vector<double>& phi, std::vector<double>& pstar) {
+  // The start pressure: p = p_h + p_c with p_h the given (hydrostatic column) pressure and p_c the
+  // correction that balances gravity, rho g, and with `capillary` the surface-tension force, in the
+  // least squares weighted with 1/rho (capillary_pressure.hpp): where rho g is no gradient (a
+  // bubble, a drop, a wavy surface) the residual acceleration is that of an incompressible start
+  // from rest, not (rho_water / rho_air) g in the air as the column alone leaves it. The constant
+  // makes the mean pressure over the light phase (phi < 1/2) zero (over all cells when there is
+  // none): p* = p / (rho c_s^2) then stays small in the air (docs/two-phase.md).
+  void add_balancing_pressure(const std::vector<double>& phi, std::vector<double>& pstar, bool capillary) {
     const lbm::Block& b = block_;
     const PhaseFieldInterface iface = interface_policy();
     const std::size_t N = b.interior_cells();
     std::array<std::vector<double>, 3> F{std::vector<double>(N), std::vector<double>(N), std::vector<double>(N)};
+    std::vector<double> rho(N), p_h(N);
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y)
         for (int x = 0; x < b.nx; ++x) {
           const std::size_t k = b.interior_index(x, y, z);
           const lbm::InterfaceCell c = iface(b.index(x, y, z));
-          for (int a = 0; a < 3; ++a) F[std::size_t(a)][k] = c.force[a];
+          rho[k] = params_.density(phi[k]);
+          p_h[k] = pstar[k] * rho[k] * Dg::cs2;
+          for (int a = 0; a < 3; ++a) F[std::size_t(a)][k] = (capillary ? c.force[a] : 0.0) + rho[k] * params_.gravity[std::size_t(a)];
         }
-    capillary_start_ = balancing_pressure({b.nx, b.ny, b.nz}, periodic_, std::move(F));
+    capillary_start_ = balancing_pressure({b.nx, b.ny, b.nz}, periodic_, std::move(F), 1e-10, 20000, &rho, &p_h);
     const std::vector<double>& pc = capillary_start_.p;
-    double light = 0, count = 0;
-    for (std::size_t k = 0; k < N; ++k)
+    double light = 0, count = 0, all = 0;
+    for (std::size_t k = 0; k < N; ++k) {
+      all += p_h[k] + pc[k];
       if (phi[k] < 0.5) {
-        light += pc[k];
+        light += p_h[k] + pc[k];
         count += 1;
       }
-    const double shift = count > 0 ? light / count : 0.0;
-    for (std::size_t k = 0; k < N; ++k) pstar[k] += (pc[k] - shift) / (params_.density(phi[k]) * Dg::cs2);
+    }
+    const double shift = count > 0 ? light / count : all / double(N);
+    for (std::size_t k = 0; k < N; ++k) pstar[k] = (p_h[k] + pc[k] - shift) / (rho[k] * Dg::cs2);
     std::vector<double>().swap(capillary_start_.p);  // only its iterations and residual are kept (8 B/cell less)
   }
 

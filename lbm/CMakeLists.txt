@@ -21,6 +21,9 @@ std::unique_ptr<SinglePhase> make_single_phase_@lattice@_@REAL@(const SinglePhas
 ]=] @ONLY)
   list(APPEND instance_sources ${file})
 endforeach()
-add_library(leap_lbm boundary.cpp single_phase.cpp ${instance_sources})
-target_include_directories(leap_lbm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(leap_lbm PUBLIC OpenMP::OpenMP_CXX)
+# leap_lbm_base: the boundary set-up and the names, without the kernels (what reading a case needs).
+add_library(leap_lbm_base boundary.cpp names.cpp)
+target_include_directories(leap_lbm_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(leap_lbm_base PUBLIC OpenMP::OpenMP_CXX)
+add_library(leap_lbm single_phase.cpp ${instance_sources})
+target_link_libraries(leap_lbm PUBLIC leap_lbm_base)

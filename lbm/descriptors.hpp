@@ -43,13 +43,14 @@ constexpr std::array<double, Q> weights(const std::array<Vel, Q>& c, const doubl
 }
 }  // namespace detail
 
-template <int Q_, unsigned Mask, const double (&W)[4], double Cs2>
+// c_s^2 = 1 / InvCs2 (an integer argument: clang before 18 takes no double template arguments).
+template <int Q_, unsigned Mask, const double (&W)[4], int InvCs2>
 struct Descriptor {
   static constexpr int Q = Q_;
   static constexpr std::array<Vel, Q> c = detail::velocities<Q>(Mask);
   static constexpr std::array<int, Q> opp = detail::opposites<Q>(c);
   static constexpr std::array<double, Q> w = detail::weights<Q>(c, W);
-  static constexpr double cs2 = Cs2;
+  static constexpr double cs2 = 1.0 / InvCs2;
 
   // Index of velocity (x,y,z), or -1 if the lattice lacks it.
   static constexpr int index_of(int x, int y, int z) {
@@ -64,9 +65,9 @@ inline constexpr double kW15[4] = {2.0 / 9, 1.0 / 9, 0, 1.0 / 72};
 inline constexpr double kW19[4] = {1.0 / 3, 1.0 / 18, 1.0 / 36, 0};
 inline constexpr double kW27[4] = {8.0 / 27, 2.0 / 27, 1.0 / 54, 1.0 / 216};
 
-struct D3Q7 : Descriptor<7, 0b0011, kW7, 0.25> { static constexpr const char* name = "D3Q7"; };
-struct D3Q15 : Descriptor<15, 0b1011, kW15, 1.0 / 3> { static constexpr const char* name = "D3Q15"; };
-struct D3Q19 : Descriptor<19, 0b0111, kW19, 1.0 / 3> { static constexpr const char* name = "D3Q19"; };
-struct D3Q27 : Descriptor<27, 0b1111, kW27, 1.0 / 3> { static constexpr const char* name = "D3Q27"; };
+struct D3Q7 : Descriptor<7, 0b0011, kW7, 4> { static constexpr const char* name = "D3Q7"; };
+struct D3Q15 : Descriptor<15, 0b1011, kW15, 3> { static constexpr const char* name = "D3Q15"; };
+struct D3Q19 : Descriptor<19, 0b0111, kW19, 3> { static constexpr const char* name = "D3Q19"; };
+struct D3Q27 : Descriptor<27, 0b1111, kW27, 3> { static constexpr const char* name = "D3Q27"; };
 
 }  // namespace leap::lbm

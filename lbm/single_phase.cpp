@@ -28,17 +28,4 @@ std::unique_ptr<SinglePhase> make_single_phase(const SinglePhaseConfig& c) {
   return dbl ? make_single_phase_d3q27_double(c) : make_single_phase_d3q27_float(c);
 }
 
-std::string lattice_name(LatticeKind k) { return k == LatticeKind::d3q19 ? "D3Q19" : "D3Q27"; }
-
-std::string collision_name(CollisionKind k) {
-  switch (k) {
-    case CollisionKind::bgk: return "bgk";
-    case CollisionKind::trt: return "trt";
-    case CollisionKind::central_moment: return "central_moment";
-  }
-  throw std::logic_error("unknown collision kind");
-}
-
-std::string precision_name(Precision p) { return p == Precision::float64 ? "double" : "float"; }
-
 }  // namespace leap::lbm

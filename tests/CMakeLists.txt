@@ -72,3 +72,12 @@ add_test(NAME output.write_failure
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_write_failure.py $<TARGET_FILE:leap>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_channel ${CMAKE_BINARY_DIR}/test-output/write_failure)
 set_tests_properties(output.write_failure PROPERTIES LABELS output TIMEOUT 120 SKIP_RETURN_CODE 77)
+
+# Cases that leap check accepts do not blow up at the start; beyond the measured gravity bound they
+# are refused with the bound and a time step that satisfies it (high-tau air: ratio 1000, tau 2.4).
+add_test(NAME output.start_stability
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_start_stability.py $<TARGET_FILE:leap>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/rising_bubble ${CMAKE_BINARY_DIR}/test-output/start_stability)
+set_tests_properties(output.start_stability PROPERTIES LABELS output TIMEOUT 300)
+
+add_subdirectory(fuzz)

@@ -70,6 +70,70 @@ TEST(BalancingPressure, ResultIsIndependentOfTheThreadCount) {
   for (std::size_t i = 0; i < a.p.size(); ++i) ASSERT_EQ(a.p[i], b.p[i]) << "cell " << i;
 }
 
+// Gravity on a bubble: rho g is no gradient where the interface is not level, so no pressure
+// balances it. The balance weighted with 1/rho (the incompressible start from rest) leaves the air
+// with the acceleration of a rising bubble: a 2D cylinder of air in water starts at
+// a = (rho_w - rho_a) g / (rho_a + C_a rho_w), C_a = 1 (potential flow), so about g, a little less
+// between walls. The unweighted balance leaves its residual where it weighs least in force, in
+// the air, as an acceleration of order (rho_w / rho_a) g: measured here (ratio 1000, R = 10 cells),
+// the bubble's mean upward acceleration is 0.71 g weighted and 55 g unweighted.
+TEST(BalancingPressure, WeightedBalanceOfGravityStartsABubbleAtItsPhysicalAcceleration) {
+  const int n = 48;
+  const std::array<int, 3> dims{n, n, 1};
+  const std::array<bool, 3> periodic{false, false, true};
+  const double rho_a = 1e-3, g = -1e-4, R = 10, W = 4;
+  const std::size_t N = std::size_t(n) * n;
+  std::vector<double> rho(N);
+  std::array<std::vector<double>, 3> F{std::vector<double>(N, 0.0), std::vector<double>(N, 0.0), std::vector<double>(N, 0.0)};
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const std::size_t k = std::size_t(y) * n + x;
+      const double d = std::hypot(x + 0.5 - n / 2.0, y + 0.5 - n / 2.0) - R;  // > 0 in the water
+      const double phi = 0.5 + 0.5 * std::tanh(2 * d / W);
+      rho[k] = rho_a + phi * (1 - rho_a);
+      F[1][k] = rho[k] * g;
+    }
+  // Mean upward acceleration (F - grad p) / rho over the air's vertical faces, in units of |g|.
+  auto bubble_acceleration = [&](const std::vector<double>& p) {
+    double sum = 0, count = 0;
+    for (int y = 0; y + 1 < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const std::size_t k = std::size_t(y) * n + x, m = k + std::size_t(n);
+        if (rho[k] > 0.5 || rho[m] > 0.5) continue;
+        const double rf = 0.5 * (rho[k] + rho[m]);
+        sum += (0.5 * (F[1][k] + F[1][m]) - (p[m] - p[k])) / rf;
+        count += 1;
+      }
+    return sum / count / std::abs(g);
+  };
+  const auto weighted = freesurface::balancing_pressure(dims, periodic, F, 1e-10, 20000, &rho);
+  const auto plain = freesurface::balancing_pressure(dims, periodic, F);
+  EXPECT_LT(weighted.relative_residual, 1e-10);
+  const double a_w = bubble_acceleration(weighted.p), a_p = bubble_acceleration(plain.p);
+  EXPECT_GT(a_w, 0.5) << "weighted: the bubble rises";
+  EXPECT_LT(a_w, 1.0) << "weighted: at most the free-space potential-flow value g";
+  EXPECT_GT(a_p, 20.0) << "unweighted: the residual lands in the air";
+
+  // With a base pressure the result is the correction to it: the hydrostatic column of a level
+  // interface balances gravity exactly (trapezoidal faces), so the correction is a constant.
+  std::vector<double> level(N), base(N);
+  std::array<std::vector<double>, 3> G{std::vector<double>(N, 0.0), std::vector<double>(N, 0.0), std::vector<double>(N, 0.0)};
+  for (int x = 0; x < n; ++x) {
+    double pc = 0;
+    for (int y = n - 1; y >= 0; --y) {
+      const std::size_t k = std::size_t(y) * n + x;
+      level[k] = rho_a + (0.5 + 0.5 * std::tanh(2 * (n / 2.0 - (y + 0.5)) / W)) * (1 - rho_a);
+      pc += std::abs(g) * (y == n - 1 ? 0.5 * level[k] : 0.5 * (level[k] + level[k + std::size_t(n)]));
+      base[k] = pc;
+      G[1][k] = level[k] * g;
+    }
+  }
+  const auto corr = freesurface::balancing_pressure(dims, periodic, G, 1e-10, 20000, &level, &base);
+  double worst = 0;
+  for (double v : corr.p) worst = std::max(worst, std::abs(v));
+  EXPECT_LT(worst, 1e-12) << "the correction to an exact hydrostatic column (zero mean)";
+}
+
 // A drop at density ratio 833 started balanced carries its Laplace pressure from step 0, and the
 // bulk phi at its centre stays at 1. One octant (symmetry planes, the drop centred on the corner),
 // as in validation/laplace: started from p* = 0, the start-up pressure wave focuses on the corner

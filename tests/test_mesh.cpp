@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <random>
 
@@ -311,4 +313,72 @@ TEST(Mesh, BrokenMeshesAreRefusedWithTheirCounts) {
   // Missing and unreadable files.
   EXPECT_THROW(lb::load_mesh(kMeshes / "no_such_mesh.stl"), lb::MeshError);
   EXPECT_THROW(lb::load_mesh(kMeshes / "README.md"), lb::MeshError);
+}
+
+// LEAP's STL and OBJ readers (body/mesh_readers.hpp): binary and ASCII STL give the same solid,
+// OBJ polygons and relative indices are read, and every bad count, index or number is refused
+// with the line it is on.
+TEST(Mesh, StlAndObjReadersAgreeAndNameTheLineOfAnError) {
+  const auto dir = std::filesystem::temp_directory_path() / "leap_test_mesh_readers";
+  std::filesystem::create_directories(dir);
+  const lb::TriangleMesh ico = icosphere(0.3, 2);  // 320 faces
+  {
+    std::ofstream a(dir / "ascii.stl");
+    a << "solid ico\n";
+    for (const auto& f : ico.faces) {
+      a << " facet normal 0 0 0\n  outer loop\n";
+      for (int k : f) a << "   vertex " << std::setprecision(17) << ico.vertices[std::size_t(k)].transpose() << "\n";
+      a << "  endloop\n endfacet\n";
+    }
+    a << "endsolid ico\n";
+    std::ofstream b(dir / "binary.stl", std::ios::binary);
+    b << std::string(80, ' ');
+    const std::uint32_t n = std::uint32_t(ico.faces.size());
+    b.write(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& f : ico.faces) {
+      float rec[12] = {0, 0, 0};
+      for (int k = 0; k < 3; ++k)
+        for (int a2 = 0; a2 < 3; ++a2) rec[3 + 3 * k + a2] = float(ico.vertices[std::size_t(f[std::size_t(k)])][a2]);
+      b.write(reinterpret_cast<const char*>(rec), 48);
+      b.write("\0\0", 2);
+    }
+  }
+  const lb::TriangleMesh a = lb::load_mesh(dir / "ascii.stl"), b = lb::load_mesh(dir / "binary.stl");
+  EXPECT_EQ(lb::mesh_topology(a).vertices, int(ico.vertices.size()));  // the corners welded
+  EXPECT_EQ(lb::mesh_topology(b).vertices, int(ico.vertices.size()));
+  const double v0 = lb::mesh_mass_properties(ico).volume;
+  EXPECT_NEAR(lb::mesh_mass_properties(a).volume, v0, 1e-15);
+  EXPECT_NEAR(lb::mesh_mass_properties(b).volume, v0, 1e-7 * v0);  // float32 coordinates
+
+  // A unit cube of six quads, with v/t/n and negative (relative) vertex numbers: 12 triangles, V = 1.
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const std::string cube_v = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nvt 0 0\nvn 0 0 1\n";
+  lb::TriangleMesh cube = lb::load_mesh(write("cube.obj", cube_v +
+      "f 1/1/1 4/1/1 3/1/1 2/1/1\nf 5//1 6//1 7//1 8//1\nf 1 2 6 5\nf 2 3 7 6\nf -5 -1 -2 -6 # 3 4 8 7\nf 4 1 5 8\n"));
+  EXPECT_EQ(lb::mesh_topology(cube).faces, 12);
+  lb::require_closed(cube, "cube.obj");
+  EXPECT_NEAR(lb::mesh_mass_properties(cube).volume, 1.0, 1e-15);
+
+  auto refused = [&](const std::filesystem::path& f, const char* says) {
+    try {
+      lb::TriangleMesh m = lb::load_mesh(f);
+      lb::require_closed(m, f.string());
+    } catch (const lb::MeshError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << f << " was accepted";
+  };
+  refused(write("index.obj", cube_v + "f 1 2 3\nf 1 2 9\n"), "line 12: vertex 9 of 8");
+  refused(write("relative.obj", "v 0 0 0\nf -1 -2 -3\n"), "line 2: vertex -2 before the first vertex");
+  refused(write("number.obj", "v 0 0 0\nv 1 x 0\n"), "line 2: not a number: x");
+  refused(write("nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n"), "not a finite number");
+  refused(write("two.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\nendsolid s\n"),
+          "line 2: a facet needs three vertices, it has 2");
+  refused(write("short.stl", std::string(84, 'x')), "neither binary STL");
+  // A closed, oriented surface that encloses nothing: one triangle, twice, with opposite normals.
+  refused(write("pillow.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"), "encloses no volume");
 }
