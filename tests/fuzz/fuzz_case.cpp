@@ -9,12 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "drivers/case_spec.hpp"
 #include "drivers/memory.hpp"
 #include "drivers/toml_reader.hpp"
 #include "drivers/units.hpp"
+#include "fuzz_dir.hpp"
 
 namespace {
 
@@ -107,16 +107,9 @@ endfacet
 endsolid box
 )";
 
-struct CaseDir {
-  std::filesystem::path dir;
-  CaseDir() : dir(std::filesystem::temp_directory_path() / ("leap-fuzz-case-" + std::to_string(getpid()))) {
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "box.stl") << kBoxStl;
-  }
-  ~CaseDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
+// The case directory: case.toml (the input) next to the box.
+struct CaseDir : FuzzDir {
+  CaseDir() : FuzzDir("case") { std::ofstream(dir / "box.stl") << kBoxStl; }
 };
 
 }  // namespace

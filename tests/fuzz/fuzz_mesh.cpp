@@ -14,27 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "body/mesh.hpp"
+#include "fuzz_dir.hpp"
 
-namespace {
-
-struct MeshDir {
-  std::filesystem::path dir;
-  MeshDir() : dir(std::filesystem::temp_directory_path() / ("leap-fuzz-mesh-" + std::to_string(getpid()))) {
-    std::filesystem::create_directories(dir);
-  }
-  ~MeshDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-};
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const MeshDir tmp;
+  static const FuzzDir tmp("mesh");
   if (size < 1) return 0;
   static const char* const kTypes[] = {"stl", "obj", "ply", "off"};
   const int type = data[0] % 4;
