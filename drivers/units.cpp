@@ -95,12 +95,30 @@ static std::string time_step_bound(const CaseSpec& c, const Conversion& v, doubl
   return fmt::format("dt <= {:.4g} s (now {:.4g} s)", dt, v.units.dt);
 }
 
-// Whether the initial interface is level: water below planes normal to gravity, flat, and no body.
+// Whether the initial interface is level: water below flat planes normal to gravity (boxes that
+// fill the domain or miss it add no interface), and no body that moves (a body held fixed in all
+// six degrees of freedom, at rest, without events, stays out).
 static bool level_start(const CaseSpec& c) {
-  if (c.body || !c.two_phase) return false;
+  if (!c.two_phase) return false;
+  if (c.body) {
+    const BodySpec& b = *c.body;
+    bool held = b.events.empty();
+    for (int a = 0; a < 3; ++a)
+      held = held && b.translation[a] == "fixed" && b.rotation[a] == "fixed" && b.velocity[a] == 0 && b.angular_velocity[a] == 0;
+    if (!held) return false;
+  }
   const double ga = std::sqrt(c.acceleration[0] * c.acceleration[0] + c.acceleration[1] * c.acceleration[1] +
                               c.acceleration[2] * c.acceleration[2]);
   for (const ShapeSpec& s : c.two_phase->shapes) {
+    if (s.type == ShapeSpec::Type::box) {  // a box that fills the domain or misses it: no interface of its own
+      bool fills = !s.subtract, misses = false;
+      for (int a = 0; a < 3; ++a) {
+        const double lo = c.origin[a], hi = c.origin[a] + c.cells[a] * c.dx;
+        fills = fills && s.point[a] <= lo && s.vector[a] >= hi;
+        misses = misses || s.vector[a] <= lo || s.point[a] >= hi;
+      }
+      if (fills || misses) continue;
+    }
     if (s.type != ShapeSpec::Type::half_space || s.amplitude != 0) return false;
     const double n = std::sqrt(s.vector[0] * s.vector[0] + s.vector[1] * s.vector[1] + s.vector[2] * s.vector[2]);
     const double cosine = (s.vector[0] * c.acceleration[0] + s.vector[1] * c.acceleration[1] + s.vector[2] * c.acceleration[2]) / (n * ga);

@@ -140,6 +140,8 @@ static double max_speed(const lbm::FlowField& f) {
 
 // Hydrostatic start: a column of water under air at rest with gravity begins with p = integral
 // of rho g, so it stays at rest; measured 0.0059 m/s after 0.1 s against 0.128 m/s from p* = 0.
+// The start's constant makes the air's mean pressure zero, so the test compares the difference
+// between the bottom and the top cell.
 TEST(TwoPhase, HydrostaticStartKeepsAStillColumnStill) {
   using namespace leap::drivers;
   const CaseSpec c = read_case(std::string(LEAP_TEST_DATA) + "/hydrostatic_column");
@@ -147,9 +149,9 @@ TEST(TwoPhase, HydrostaticStartKeepsAStillColumnStill) {
   auto model = make_model(c, v);
   lbm::FlowField f;
   model->fields(f);
-  // Bottom cell centre: water from y = 0.005 to 0.16 m, air above up to 0.32 m (p = 0 at the top).
-  const double expected = 1000 * 9.81 * (0.16 - 0.005) + 1.2 * 9.81 * 0.16;
-  EXPECT_NEAR(v.units.pressure_to_si(f.p[f.index(0, 0, 0)]), expected, 1e-3 * expected);
+  // Bottom and top cell centres: water from y = 0.005 to 0.16 m, air from 0.16 to 0.315 m.
+  const double expected = 1000 * 9.81 * (0.16 - 0.005) + 1.2 * 9.81 * (0.315 - 0.16);
+  EXPECT_NEAR(v.units.pressure_to_si(f.p[f.index(0, 0, 0)] - f.p[f.index(0, c.cells[1] - 1, 0)]), expected, 1e-3 * expected);
   for (int n = 0; n < 200; ++n) model->step();
   model->fields(f);
   EXPECT_LT(v.units.velocity_to_si(max_speed(f)), 0.02);
