@@ -11,6 +11,7 @@ add_executable(leap_tests
   test_kinematics.cpp
   test_les.cpp
   test_mesh.cpp
+  test_midline.cpp
   test_rigid_body.cpp
   test_wetting.cpp
   test_determinism.cpp
