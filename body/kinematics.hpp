@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 
+#include "lbm/state.hpp"
 #include "shapes.hpp"
 
 namespace leap::body {
@@ -56,6 +57,9 @@ class Kinematics {
   // Called once when the body is built, after the case file's degrees of freedom are set: a
   // kinematics may prescribe rigid degrees of freedom (functions of time) and register event actions.
   virtual void constrain(RigidBody& dynamics) { (void)dynamics; }
+  // Checkpoints (lbm/state.hpp): what the shape carries from step to step beyond the time (a
+  // swimmer's accumulated rotation). A restore leaves the kinematics at the restored time.
+  virtual void state(lbm::StateArchive& a) { (void)a; }
 };
 
 // A rigid body: a fixed Shape.

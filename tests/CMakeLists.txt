@@ -15,6 +15,7 @@ add_executable(leap_tests
   test_rigid_body.cpp
   test_wetting.cpp
   test_determinism.cpp
+  test_swimmer.cpp
   test_stream_collide.cpp
   test_allen_cahn.cpp
   test_two_phase.cpp
