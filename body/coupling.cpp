@@ -232,7 +232,10 @@ void Coupling::state(lbm::StateArchive& a, const std::vector<EventHit>& history)
   a.array("inside_weight_moment_arm", previous_.weight_moment_arm.data(), 3);
   a.value("inside_mass", previous_.mass);
   a.flag("inside_known", have_previous_);
+  a.array("applied_force", applied_.force.data(), 3);
+  a.array("applied_torque", applied_.torque.data(), 3);
   body_.dynamics().state(a, history);
+  body_.kinematics_state(a);
 }
 
 Vec3 Coupling::lattice_arm(std::size_t n) const {
@@ -254,6 +257,20 @@ InsideFluid Coupling::inside_fluid(FluidAccess& fluid) const {
     r.mass += m;
   }
   return r;
+}
+
+Vec3 Coupling::outside_fluid_momentum(FluidAccess& fluid) const {
+  fluid.prepare_read();
+  const lbm::Block& b = grid_.block;
+  Vec3 P = Vec3::Zero();
+  for (int z = 0; z < b.nz; ++z)
+    for (int y = 0; y < b.ny; ++y)
+      for (int x = 0; x < b.nx; ++x) {
+        const std::size_t n = b.index(x, y, z);
+        const std::array<double, 3> j = fluid.population_momentum(n);
+        P += (1 - field_.fraction[n]) * fluid.density(n) * Vec3(j[0], j[1], j[2]);
+      }
+  return grid_.units.velocity_to_si(grid_.units.mass_to_si(1.0)) * P;
 }
 
 LatticeLoad Coupling::forcing_load(const InsideFluid& before, const InsideFluid& after) const {
@@ -326,7 +343,14 @@ Loads Coupling::load(FluidAccess& fluid) {
 }
 
 std::vector<EventHit> Coupling::advance(const Loads& loads) {
-  return body_.dynamics().advance(grid_.units.dt, [&](double, const RigidBodyState&) { return loads; });
+  Loads applied = loads;
+  if (options_.virtual_mass > 0) {
+    const double c = options_.virtual_mass;
+    applied.force = (loads.force + c * applied_.force) / (1 + c);
+    applied.torque = (loads.torque + c * applied_.torque) / (1 + c);
+  }
+  applied_ = applied;
+  return body_.dynamics().advance(grid_.units.dt, [&](double, const RigidBodyState&) { return applied; });
 }
 
 }  // namespace leap::body

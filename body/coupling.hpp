@@ -118,6 +118,16 @@ struct CouplingOptions {
   std::array<double, 3> gravity_lattice{0, 0, 0};
   // Per axis, whether the body's centre lies on a symmetry plane normal to it.
   std::array<bool, 3> mirror{false, false, false};
+  // [body] virtual_mass = C: the body moves as if C times its own mass (and inertia) heavier, with the
+  // force of that extra mass's last acceleration added back (DESIGN 4: an accepted stabiliser),
+  //   (m + C m) a^n = F^n + m g + C m a^(n-1),  i.e. the applied load F'^n = (F^n + C F'^(n-1)) / (1 + C).
+  // Why: the explicit coupling answers a change of the body's velocity within one step with the
+  // reaction of the fluid in its ghost and surface cells (about two cells deep); where that fluid
+  // outweighs the body (a thin swimmer), the velocity flips sign every step and grows. The linear
+  // recursion above is stable for C > (r - 2) / 4, r the ratio of that reacting mass to the body's.
+  // The applied load lags the fluid's by C / (1 + C) of its last change, so fluid plus body momentum
+  // is conserved up to that lag. 0 (the default) applies the load as it comes.
+  double virtual_mass = 0;
 };
 
 class Coupling {
@@ -147,6 +157,9 @@ class Coupling {
   LatticeLoad forcing_load(const InsideFluid& before, const InsideFluid& after) const;
   LatticeLoad pressure_load(FluidAccess& fluid) const;
   Vec3 lattice_arm(std::size_t n) const;  // r = x_cell - x_G in cells
+  // The momentum of the fluid outside the body, sum (1 - B) rho j over the interior cells, SI (kg m/s),
+  // in increasing cell order: with the body's momentum, what a periodic box without gravity conserves.
+  Vec3 outside_fluid_momentum(FluidAccess& fluid) const;
   // Checkpoints (lbm/state.hpp): the inside fluid of the last step and the body's dynamics
   // (history: the events passed so far, whose actions a restore runs again). The map is made anew
   // by the next step's placement.
@@ -158,6 +171,7 @@ class Coupling {
   CouplingOptions options_;
   lbm::SolidField field_;
   InsideFluid previous_;  // M at the end of the last step, over that step's map
+  Loads applied_;         // the last load applied to the body (virtual_mass > 0)
   bool have_previous_ = false;
   double mirror_factor_ = 1;
 };

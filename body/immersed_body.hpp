@@ -29,6 +29,8 @@ class ImmersedBody {
   const RigidBody& dynamics() const { return *dyn_; }
   std::string describe() const { return kin_->describe(); }
   void constrain() { kin_->constrain(*dyn_); }
+  // Checkpoints: what the kinematics carries (Kinematics::state); update() then refreshes the rest.
+  void kinematics_state(lbm::StateArchive& a) { kin_->state(a); }
 
   // Brings the shape to the dynamics' time (a deforming body: its new surface, and its inertia and
   // dJ/dt into the Newton-Euler step) and caches the rigid motion; call after every advance.

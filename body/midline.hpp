@@ -34,8 +34,10 @@ struct WaveLaw {
     return 0.5 * amplitude * (c0 + c1 * (x - 1) + c2 * (x * x - 1));
   }
   double lateral(double s, double t) const { return envelope(s) * std::sin(phase(s, t)); }
-  double curvature(double s, double t) const {
-    const double x = s / length, k = 2 * M_PI / wavelength, ph = phase(s, t);
+  double curvature(double s, double t) const { return curvature_at(s, 2 * M_PI * frequency * t); }
+  // The same with the temporal phase omega t given as wt (a schedule integrates a changing frequency).
+  double curvature_at(double s, double wt) const {
+    const double x = s / length, k = 2 * M_PI / wavelength, ph = k * s - wt;
     const double a = envelope(s), da = 0.5 * amplitude * (c1 + 2 * c2 * x) / length, dda = amplitude * c2 / (length * length);
     const double dy = da * std::sin(ph) + a * k * std::cos(ph);
     const double ddy = dda * std::sin(ph) + 2 * da * k * std::cos(ph) - a * k * k * std::sin(ph);

@@ -169,6 +169,8 @@ void RigidBody::state(lbm::StateArchive& a, const std::vector<EventHit>& history
   a.array("body_J_rate", J_rate_.data(), 9);
   a.flag("body_deforming", deforming_);
   a.value("body_cvode_steps", steps_);
+  a.array("body_cvode_atol", atol_.data(), atol_.size());
+  a.flag("body_cvode_atol_set", atol_set_);
   if (!a.restoring()) return;
   for (const EventHit& h : history) {
     t_ = h.time;
@@ -286,17 +288,22 @@ std::vector<EventHit> RigidBody::advance(double dt, const LoadFn& loads) {
     c.atol = N_VNew_Serial(kN, c.ctx);
     pack(state_, N_VGetArrayPointer(c.y));
     // Absolute tolerances on the body's own scales: length l = sqrt(trace J / m) (radius of
-    // gyration), velocity v = max(|v0|, sqrt(|g| l), l / 1 s).
-    const double l = std::sqrt(J_.trace() / mass_);
-    const double v = std::max({state_.P.norm() / mass_, std::sqrt(gravity_.norm() * l), l});
-    double* at = N_VGetArrayPointer(c.atol);
-    const double eps = options_.absolute_tolerance;
-    for (int a = 0; a < 3; ++a) {
-      at[a] = eps * std::max(l, state_.x.norm());
-      at[7 + a] = eps * mass_ * v;
-      at[10 + a] = eps * J_.trace() * v / l;
+    // gyration), velocity v = max(|v0|, sqrt(|g| l), l / 1 s), taken when CVODE is first created
+    // and kept (and checkpointed): a CVODE created anew after a restore must integrate as the
+    // original one does.
+    if (!atol_set_) {
+      const double l = std::sqrt(J_.trace() / mass_);
+      const double v = std::max({state_.P.norm() / mass_, std::sqrt(gravity_.norm() * l), l});
+      const double eps = options_.absolute_tolerance;
+      for (int a = 0; a < 3; ++a) {
+        atol_[std::size_t(a)] = eps * std::max(l, state_.x.norm());
+        atol_[std::size_t(7 + a)] = eps * mass_ * v;
+        atol_[std::size_t(10 + a)] = eps * J_.trace() * v / l;
+      }
+      for (std::size_t k = 3; k < 7; ++k) atol_[k] = eps;
+      atol_set_ = true;
     }
-    for (int k = 3; k < 7; ++k) at[k] = eps;
+    std::copy(atol_.begin(), atol_.end(), N_VGetArrayPointer(c.atol));
     c.mem = CVodeCreate(CV_ADAMS, c.ctx);
     if (!c.mem) throw std::runtime_error("CVODE: CVodeCreate failed");
     check(CVodeInit(c.mem, Cvode::rhs, t_, c.y), "CVodeInit");

@@ -136,6 +136,8 @@ class RigidBody {
   std::vector<std::pair<std::string, EventAction>> actions_;
   bool advancing_ = false;  // inside an event action
   std::unique_ptr<Cvode> cvode_;
+  std::array<double, 13> atol_{};  // CVODE's absolute tolerances, fixed when it is first created
+  bool atol_set_ = false;
   long steps_ = 0;
 };
 

@@ -39,7 +39,7 @@ std::string AnguilliformLaw::describe() const {
   return fmt::format("the anguilliform law of Kern & Koumoutsakos (2006): T = {:g} s, L = {:g} m", period_, length_);
 }
 
-Swimmer::Swimmer(TriangleMesh reference, double length, std::shared_ptr<const SwimmingLaw> law, std::string name,
+Swimmer::Swimmer(TriangleMesh reference, double length, std::shared_ptr<SwimmingLaw> law, std::string name,
                  const SwimmerOptions& options)
     : law_(std::move(law)),
       name_(std::move(name)),
@@ -232,9 +232,10 @@ std::string Swimmer::describe() const {
                      sample_.size(), law_->describe());
 }
 
-// The time and the accumulated rotation Q; the rest follows from them (the law is a function of
-// time), so the restored shape is the saved one bit for bit.
+// The law's own state, the time and the accumulated rotation Q; the rest follows from them, so
+// the restored shape is the saved one bit for bit.
 void Swimmer::state(lbm::StateArchive& a) {
+  law_->state(a);
   a.value("swimmer_time", t_);
   double q[4] = {Q_.w(), Q_.x(), Q_.y(), Q_.z()};
   a.array("swimmer_rotation", q, 4);

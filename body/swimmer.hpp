@@ -46,7 +46,7 @@ struct SwimmerOptions {
 class Swimmer final : public Kinematics {
  public:
   // reference: closed (require_closed passed), straight, in the frame above; length: L (m).
-  Swimmer(TriangleMesh reference, double length, std::shared_ptr<const SwimmingLaw> law, std::string name,
+  Swimmer(TriangleMesh reference, double length, std::shared_ptr<SwimmingLaw> law, std::string name,
           const SwimmerOptions& options = {});
 
   void set_time(double t) override;
@@ -58,6 +58,7 @@ class Swimmer final : public Kinematics {
   Aabb bounds() const override { return shape_.bounds(); }
   std::string describe() const override;
   void state(lbm::StateArchive& a) override;
+  void constrain(RigidBody& dynamics) override { law_->constrain(dynamics); }
 
   // At the current time, unit density, body frame, about the reference centroid c, over the samples:
   Vec3 momentum() const;                     // sum m u_def
@@ -87,7 +88,7 @@ class Swimmer final : public Kinematics {
   Vec3 rate(const Vec3& material) const;                   // dX/dt
   void build_shape();                                      // vertices, inertia rate and diagnostics at t_ with Q_
 
-  std::shared_ptr<const SwimmingLaw> law_;
+  std::shared_ptr<SwimmingLaw> law_;
   std::string name_;
   double length_, delta_;
   Midline midline_;

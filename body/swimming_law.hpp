@@ -5,9 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "lbm/state.hpp"
 #include "midline.hpp"
 
 namespace leap::body {
+
+class RigidBody;
 
 class SwimmingLaw {
  public:
@@ -17,6 +20,10 @@ class SwimmingLaw {
   // by differences over a small fraction of it.
   virtual double time_scale() const = 0;
   virtual std::string describe() const = 0;
+  // A law that switches on the body's events registers their actions here (Kinematics::constrain).
+  virtual void constrain(RigidBody& dynamics) { (void)dynamics; }
+  // Checkpoints: what the law carries beyond the time (the times its phases started).
+  virtual void state(lbm::StateArchive& a) { (void)a; }
 };
 
 // The paper's law (26)-(28) with constant p and q: kappa = p kappa_swim(s, t) + q kappa_bar,

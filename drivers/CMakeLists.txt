@@ -28,7 +28,7 @@ std::unique_ptr<Model> make_two_phase_@phase@_@hydro@_@REAL@(const CaseSpec& c, 
 endforeach()
 # The case: reading and checking a case file, its unit conversion and its memory estimate, all that
 # `leap check` does before any compute (also the fuzz target of tests/fuzz/).
-add_library(leap_case case_spec.cpp memory.cpp toml_reader.cpp units.cpp)
+add_library(leap_case case_spec.cpp memory.cpp swimmer_case.cpp toml_reader.cpp units.cpp)
 target_include_directories(leap_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(leap_case PUBLIC leap_lbm_base leap_body tomlplusplus::tomlplusplus fmt::fmt)
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "body/mesh.hpp"
+#include "swimmer_case.hpp"
 #include "toml_reader.hpp"
 
 namespace leap::drivers {
@@ -118,8 +119,8 @@ ShapeSpec read_shape(Section& s) {
 
 // [body] shape and its keys: the Shape (a mesh read and checked) and its rigid kinematics.
 void read_body_shape(Section& s, const CaseSpec& c, BodySpec& b) {
-  b.shape_name = s.choice("shape", {"sphere", "ellipsoid", "box", "cylinder", "mesh"}, "");
-  if (b.shape_name.empty()) s.fail("shape", "missing: sphere, ellipsoid, box, cylinder or mesh");
+  b.shape_name = s.choice("shape", {"sphere", "ellipsoid", "box", "cylinder", "mesh", "dolphin", "eel"}, "");
+  if (b.shape_name.empty()) s.fail("shape", "missing: sphere, ellipsoid, box, cylinder, mesh, dolphin or eel");
   auto need3 = [&](const std::string& k, const char* unit) {
     auto v = s.vec3(k, unit);
     if (!v) s.fail(k, "missing required key for a " + b.shape_name);
@@ -136,6 +137,10 @@ void read_body_shape(Section& s, const CaseSpec& c, BodySpec& b) {
   } else if (b.shape_name == "cylinder") {
     b.shape = std::make_shared<body::Cylinder>(s.required_number("radius", 0, kHuge, true, "m"),
                                                0.5 * s.required_number("length", 0, kHuge, true, "m"));
+  } else if (b.shape_name == "dolphin" || b.shape_name == "eel") {
+    // Generated in the swimmer's frame (swimmer_case.hpp): the head at the origin, along +x.
+    b.swimmer_length = s.required_number("length", 0, kHuge, true, "m");
+    b.shape = std::make_shared<body::MeshShape>(generated_swimmer_shape(b.shape_name, b.swimmer_length), b.shape_name);
   } else {
     auto f = s.string("file");
     if (!f) s.fail("file", "missing required key for a mesh (a path relative to the case directory)");
@@ -153,7 +158,6 @@ void read_body_shape(Section& s, const CaseSpec& c, BodySpec& b) {
 
 // [body] density, position and orientation.
 void read_body_placement(Section& s, const CaseSpec& c, BodySpec& b) {
-  b.kinematics = std::make_shared<body::RigidKinematics>(b.shape);
   b.density = s.required_number("density", 0, kHuge, true, "kg/m^3");
   auto pos = s.vec3("position", "m");
   if (!pos) s.fail("position", "missing required key: the centre of mass (m)");
@@ -183,6 +187,7 @@ void read_body_motion(Section& s, BodySpec& b) {
   b.angular_velocity = s.vec3("angular_velocity", "rad/s").value_or(b.angular_velocity);
   b.contact_angle = s.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
   b.wall = s.choice("wall", {"no_slip", "free_slip"}, "no_slip");
+  b.virtual_mass = s.number("virtual_mass", 0.0, 0.0, 100.0);
   const std::vector<std::string> dofs{"free", "fixed", "prescribed"};
   for (const char* key : {"translation", "rotation"}) {
     if (!s.has(key)) continue;
@@ -231,12 +236,25 @@ void read_body_events(Section& s, const CaseSpec& c, BodySpec& b) {
   }
 }
 
+// [body.swimming] (swimmer_case.hpp), or a rigid body.
+void read_body_kinematics(Section& s, const CaseSpec& c, BodySpec& b) {
+  if (!s.has("swimming")) {
+    b.kinematics = std::make_shared<body::RigidKinematics>(b.shape);
+    return;
+  }
+  Section w = s.table("swimming");
+  const auto* mesh = dynamic_cast<const body::MeshShape*>(b.shape.get());
+  if (!mesh) s.fail("swimming", "a swimmer's shape is a mesh, dolphin or eel");
+  b.kinematics = read_swimming(w, c.file.string(), b, mesh->mesh(), b.swimmer_length, b.shape);
+}
+
 BodySpec read_body(Section& s, const CaseSpec& c) {
   BodySpec b;
   read_body_shape(s, c, b);
   read_body_placement(s, c, b);
   read_body_motion(s, b);
   read_body_events(s, c, b);
+  read_body_kinematics(s, c, b);
   s.check_unused();
   return b;
 }

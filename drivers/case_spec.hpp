@@ -79,6 +79,7 @@ struct BodySpec {
   // The model built from the case takes it over (a deforming kinematics carries its own time).
   std::shared_ptr<body::Kinematics> kinematics;
   std::string mesh_note;                        // what the mesh check did (e.g. reversed faces), or ""
+  double swimmer_length = 0;                    // m, shape = "dolphin" or "eel": the generated length
   double density = 1000;                        // kg/m^3
   std::array<double, 3> position{0, 0, 0};      // m, centre of mass
   std::array<double, 4> orientation{1, 0, 0, 0};  // unit quaternion (w, x, y, z), body to world
@@ -89,6 +90,7 @@ struct BodySpec {
   // from the forcing and the internal fluid) or "free_slip" (only the normal velocity; the load is
   // the surface pressure), for flows whose boundary layer is thinner than a cell.
   std::string wall = "no_slip";
+  double virtual_mass = 0;  // body/coupling.hpp CouplingOptions::virtual_mass, in units of the body's mass
   std::array<std::string, 3> translation{"free", "free", "free"}, rotation{"free", "free", "free"};
   std::vector<BodyEventSpec> events;
 };

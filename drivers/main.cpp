@@ -63,12 +63,19 @@ int main(int argc, char** argv) {
 
   std::string mesh_file;
   double mesh_scale = 1.0, mesh_density = 1000.0;
-  auto* m = app.add_subcommand("mesh", "inspect mesh files");
+  auto* m = app.add_subcommand("mesh", "inspect mesh files; write the parametric dolphin");
   m->require_subcommand(1);
   auto* mi = m->add_subcommand("info", "counts, watertightness, volume, centre of mass and inertia of a mesh file");
   mi->add_option("file", mesh_file, "mesh file (STL, OBJ, PLY, ...)")->required();
   mi->add_option("--scale", mesh_scale, "multiply the coordinates by S (to metres)")->check(CLI::PositiveNumber);
   mi->add_option("--density", mesh_density, "uniform density for mass and inertia (kg/m^3)")->check(CLI::PositiveNumber);
+  leap::body::DolphinOptions dolphin;
+  std::string dolphin_file = "dolphin.stl";
+  auto* md = m->add_subcommand("dolphin", "write the parametric dolphin as a binary STL; print mesh info and its shape numbers");
+  md->add_option("--length", dolphin.length, "rostrum tip to fluke notch (m)")->check(CLI::PositiveNumber);
+  md->add_option("--stations", dolphin.stations, "rings of vertices along the body (16-10000)");
+  md->add_option("--around", dolphin.around, "vertices per ring (16-10000)");
+  md->add_option("--out", dolphin_file, "output STL file");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -79,6 +86,7 @@ int main(int argc, char** argv) {
     if (*c) return leap::drivers::check_case(check_dir, check_sets);
     if (*b) return leap::drivers::run_bench(bench);
     if (*mi) return leap::drivers::mesh_info(mesh_file, mesh_scale, mesh_density, std::cout, std::cerr);
+    if (*md) return leap::drivers::mesh_dolphin(dolphin, dolphin_file, std::cout, std::cerr);
   } catch (const leap::drivers::CaseError& e) {
     std::cerr << "leap: error: " << e.what() << "\n";
     return 2;

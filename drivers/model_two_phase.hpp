@@ -90,6 +90,11 @@ class TwoPhaseModel final : public Model {
     if (output_) output_->write_series(step, time, *coupling_);
   }
   std::string body_summary() const override { return output_ ? output_->summary(*coupling_) : ""; }
+  std::optional<std::array<double, 3>> system_momentum() override {
+    if (!coupling_) return std::nullopt;
+    const body::Vec3 P = coupling_->outside_fluid_momentum(fluid_) + body_->dynamics().state().P;
+    return std::array<double, 3>{P[0], P[1], P[2]};
+  }
   std::optional<BodyReference> body_reference() const override {
     if (!coupling_) return std::nullopt;
     BodyReference r;

@@ -13,9 +13,12 @@ add_executable(leap_tests
   test_mesh.cpp
   test_midline.cpp
   test_rigid_body.cpp
+  test_schedule.cpp
   test_wetting.cpp
   test_determinism.cpp
+  test_dolphin.cpp
   test_swimmer.cpp
+  test_swimmer_fluid.cpp
   test_stream_collide.cpp
   test_allen_cahn.cpp
   test_two_phase.cpp
@@ -65,8 +68,13 @@ add_test(NAME output.restart_two_phase_float
 add_test(NAME output.restart_two_phase_body
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
           two_phase_body ${CMAKE_SOURCE_DIR}/validation/sphere_entry 200 --set domain.dx=0.003)
+# A deforming swimmer whose schedule switches on an event before the checkpoint: the swimmer's
+# rotation and the phases' start times.
+add_test(NAME output.restart_swimmer
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_restart.py $<TARGET_FILE:leap> ${CMAKE_BINARY_DIR}/test-output/restart
+          swimmer ${CMAKE_CURRENT_SOURCE_DIR}/data/swimmer_box 200)
 set_tests_properties(output.restart_single_phase output.restart_two_phase output.restart_two_phase_float
-                     output.restart_two_phase_body PROPERTIES LABELS output TIMEOUT 300)
+                     output.restart_two_phase_body output.restart_swimmer PROPERTIES LABELS output TIMEOUT 300)
 
 # A failed write (a full disk: a small tmpfs, skipped where it cannot be mounted; a directory that
 # cannot be created) stops the run naming the file; the last good checkpoint stays and restarts.

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kL = 1.0, kT = 1.0;  // the eel of unit length and period
 
-std::unique_ptr<lb::Swimmer> make_eel_swimmer(std::shared_ptr<const lb::SwimmingLaw> law, int samples = 8000) {
+std::unique_ptr<lb::Swimmer> make_eel_swimmer(std::shared_ptr<lb::SwimmingLaw> law, int samples = 8000) {
   lb::TriangleMesh m = lb::make_eel(kL, 120, 32);
   lb::require_closed(m, "eel");
   lb::SwimmerOptions o;
@@ -26,7 +26,7 @@ std::unique_ptr<lb::Swimmer> make_eel_swimmer(std::shared_ptr<const lb::Swimming
   return std::make_unique<lb::Swimmer>(std::move(m), kL, std::move(law), "eel", o);
 }
 
-std::shared_ptr<const lb::SwimmingLaw> anguilliform() { return std::make_shared<lb::AnguilliformLaw>(kL, kT); }
+std::shared_ptr<lb::SwimmingLaw> anguilliform() { return std::make_shared<lb::AnguilliformLaw>(kL, kT); }
 
 // The scale of the deformation's momentum: sum m |u| and sum m |r| |u| over the mesh vertices' speeds is not a
 // mass integral, so take the speed of the tail (the largest) times the body's mass.
