@@ -25,14 +25,8 @@ void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, doub
   const Vec3 us = body.velocity_at(c) * to_lattice;
   for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
   if (psi <= -2) return;
-  // Outward normal from the signed distance by central differences over a quarter cell.
-  const double h = 0.25 * dx;
-  Vec3 nrm;
-  for (int a = 0; a < 3; ++a) {
-    Vec3 e = Vec3::Zero();
-    e[a] = h;
-    nrm[a] = body.signed_distance(c + e) - body.signed_distance(c - e);
-  }
+  // Outward normal: the signed distance's gradient (by default central differences over a quarter cell).
+  Vec3 nrm = body.surface_normal(c, 0.25 * dx);
   if (nrm.norm() == 0) return;
   nrm.normalize();
   lbm::SolidSurfaceCell s;
@@ -83,6 +77,9 @@ void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
   // needs psi < 1/2), and one that far inside the surface band (psi <= -2) holds only cells with
   // B = V = 1; only the bricks in between are queried cell by cell.
   constexpr int kBrick = 4;
+  // A cell lies within sqrt(3) (kBrick - 1) / 2 cells of its brick's centre; the exact distance is
+  // needed within 2 cells (the surface band) and 1/2 (the volume fraction).
+  const double far = std::sqrt(3.0) * (kBrick - 1) / 2 + 0.1;
   const double to_lattice = g.units.velocity_scale();
   for (int z0 = lo[2]; z0 <= hi[2]; z0 += kBrick)
     for (int y0 = lo[1]; y0 <= hi[1]; y0 += kBrick)
@@ -97,8 +94,14 @@ void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
           for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x) {
               if (!interior) {
-                map_cell(body, g, x, y, z, body.signed_distance(g.cell_centre(x, y, z)) / dx, field);
-                continue;
+                // Exact where the surface is within `far` of the cell; beyond, the cell has the sign of the
+                // brick's centre, which lies within `far` of it with no surface in between.
+                const auto d = body.signed_distance_within(g.cell_centre(x, y, z), far * dx);
+                if (d) {
+                  map_cell(body, g, x, y, z, *d / dx, field);
+                  continue;
+                }
+                if (psi_c > 0) continue;
               }
               const std::size_t k = b.index(x, y, z);
               if (field.volume[k] == 0) field.cells.push_back(k);

@@ -160,6 +160,10 @@ class Coupling {
   // The momentum of the fluid outside the body, sum (1 - B) rho j over the interior cells, SI (kg m/s),
   // in increasing cell order: with the body's momentum, what a periodic box without gravity conserves.
   Vec3 outside_fluid_momentum(FluidAccess& fluid) const;
+  // The impulse the virtual mass holds back (N s): the fluid has given sum F dt, the body has taken
+  // sum F' dt = sum F dt - C F'_last dt (CouplingOptions::virtual_mass), so fluid, body and this are
+  // conserved together.
+  Vec3 held_impulse() const { return options_.virtual_mass * applied_.force * grid_.units.dt; }
   // Checkpoints (lbm/state.hpp): the inside fluid of the last step and the body's dynamics
   // (history: the events passed so far, whose actions a restore runs again). The map is made anew
   // by the next step's placement.

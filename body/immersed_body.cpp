@@ -31,6 +31,20 @@ Placement ImmersedBody::placement() const { return {dyn_->state().x, dyn_->state
 
 double ImmersedBody::signed_distance(const Vec3& x) const { return kin_->signed_distance(placement().to_body(x)); }
 
+Vec3 ImmersedBody::surface_normal(const Vec3& x, double h) const {
+  if (kin_->deforms()) {
+    const Placement p = placement();
+    return p.q * kin_->surface_normal(p.to_body(x), h);
+  }
+  Vec3 n;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 e = Vec3::Zero();
+    e[a] = h;
+    n[a] = signed_distance(x + e) - signed_distance(x - e);
+  }
+  return n;
+}
+
 Vec3 ImmersedBody::velocity_at(const Vec3& x) const {
   if (!kin_->deforms()) return motion_.at(x);
   const Placement p = placement();

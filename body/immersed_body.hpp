@@ -38,6 +38,13 @@ class ImmersedBody {
 
   Placement placement() const;
   double signed_distance(const Vec3& x) const;  // m, world point
+  std::optional<double> signed_distance_within(const Vec3& x, double radius) const {
+    return kin_->signed_distance_within(placement().to_body(x), radius);
+  }
+  // The outward normal at world point x (not necessarily unit): a rigid body's by central
+  // differences of signed_distance over +-h along the world axes; a deforming one's from its
+  // kinematics (Kinematics::surface_normal).
+  Vec3 surface_normal(const Vec3& x, double h) const;
   Vec3 velocity_at(const Vec3& x) const;        // m/s, world point: rigid plus deformation part
   Aabb world_bounds() const;
 

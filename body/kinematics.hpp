@@ -17,7 +17,10 @@
 // and to carry no net momentum (the swimmer's Procrustes step); the forcing, the ghost cells and the
 // load read the velocity through ImmersedBody::velocity_at whatever the deformation does.
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lbm/state.hpp"
 #include "shapes.hpp"
@@ -48,6 +51,25 @@ class Kinematics {
   // Whether the shape changes in time (a rigid body skips the deformation terms).
   virtual bool deforms() const = 0;
   virtual double signed_distance(const Vec3& s) const = 0;  // m, body-frame point
+  // The signed distance where |d| < radius, or nullopt where the surface is farther than radius from
+  // s (the map needs the sign only there, which it takes from nearby; a kinematics whose distance is
+  // cheaper to bound overrides it). By default the distance itself.
+  virtual std::optional<double> signed_distance_within(const Vec3& s, double radius) const {
+    (void)radius;
+    return signed_distance(s);
+  }
+  // The outward direction of the signed distance's gradient at s (not necessarily unit), read for
+  // deforming bodies (ImmersedBody::surface_normal): by default central differences over +-h (m); a
+  // kinematics with a cheaper exact gradient overrides it.
+  virtual Vec3 surface_normal(const Vec3& s, double h) const {
+    Vec3 n;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = h;
+      n[a] = signed_distance(s + e) - signed_distance(s - e);
+    }
+    return n;
+  }
   // m/s in the body frame at body-frame point s; read only where deforms().
   virtual Vec3 deformation_velocity(const Vec3& s) const = 0;
   virtual MassProperties mass_properties() const = 0;  // unit density, body frame
@@ -60,6 +82,12 @@ class Kinematics {
   // Checkpoints (lbm/state.hpp): what the shape carries from step to step beyond the time (a
   // swimmer's accumulated rotation). A restore leaves the kinematics at the restored time.
   virtual void state(lbm::StateArchive& a) { (void)a; }
+  // Extra columns of body.csv at the current time: (name with its unit, value); the same names at
+  // every call. `where` places the body frame in the world.
+  virtual std::vector<std::pair<std::string, double>> series(const Placement& where) const {
+    (void)where;
+    return {};
+  }
 };
 
 // A rigid body: a fixed Shape.

@@ -358,7 +358,24 @@ void MeshShape::closest(int node, const Vec3& p, double& best2, int& face, Vec3&
   if (d2 * d2 < best2) closest(second, p, best2, face, point, feature);
 }
 
-double MeshShape::signed_distance(const Vec3& p) const {
+double MeshShape::signed_distance(const Vec3& p) const { return *signed_distance_within(p, 1e150); }
+
+std::optional<double> MeshShape::signed_distance_within(const Vec3& p, double radius) const {
+  double best2 = radius * radius;
+  int face = -1, feature = 0;
+  Vec3 point = Vec3::Zero();
+  closest(0, p, best2, face, point, feature);
+  if (face < 0) return std::nullopt;
+  const auto& q = mesh_.faces[std::size_t(face)];
+  Vec3 normal;
+  if (feature == 0) normal = face_normal_[std::size_t(face)];
+  else if (feature <= 3) normal = vertex_normal_[std::size_t(q[std::size_t(feature - 1)])];
+  else normal = edge_normal_[std::size_t(face)][std::size_t(feature - 4)];
+  const double d = std::sqrt(best2);
+  return (p - point).dot(normal) < 0 ? -d : d;
+}
+
+Vec3 MeshShape::distance_gradient(const Vec3& p) const {
   double best2 = 1e300;
   int face = -1, feature = 0;
   Vec3 point = Vec3::Zero();
@@ -368,8 +385,10 @@ double MeshShape::signed_distance(const Vec3& p) const {
   if (feature == 0) normal = face_normal_[std::size_t(face)];
   else if (feature <= 3) normal = vertex_normal_[std::size_t(q[std::size_t(feature - 1)])];
   else normal = edge_normal_[std::size_t(face)][std::size_t(feature - 4)];
-  const double d = std::sqrt(best2);
-  return (p - point).dot(normal) < 0 ? -d : d;
+  const Vec3 d = p - point;
+  const double n = d.norm();
+  if (n <= 1e-12 * (nodes_[0].box.hi - nodes_[0].box.lo).norm()) return normal.normalized();
+  return d.dot(normal) < 0 ? Vec3(-d / n) : Vec3(d / n);
 }
 
 std::string MeshShape::describe() const {

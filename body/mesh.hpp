@@ -7,6 +7,7 @@
 // manifold mesh).
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,6 +64,12 @@ class MeshShape final : public Shape {
   // m must have passed require_closed.
   MeshShape(TriangleMesh m, std::string name);
   double signed_distance(const Vec3& p) const override;
+  // The signed distance where the surface lies within `radius` of p, nullopt where it does not (the
+  // tree's branches beyond the radius are not visited).
+  std::optional<double> signed_distance_within(const Vec3& p, double radius) const;
+  // The gradient of the signed distance at p (unit): from the closest point towards p, outwards;
+  // the closest feature's pseudonormal where p lies on the surface.
+  Vec3 distance_gradient(const Vec3& p) const;
   MassProperties mass_properties() const override { return mass_; }
   Aabb bounds() const override { return nodes_.empty() ? Aabb{} : nodes_[0].box; }
   std::string describe() const override;

@@ -75,6 +75,10 @@ class ScheduledWaveLaw final : public SwimmingLaw {
   std::string describe() const override;
   void constrain(RigidBody& dynamics) override;
   void state(lbm::StateArchive& a) override;
+  std::optional<std::array<double, 3>> weights(double t) const override {
+    const double qt = q(t);
+    return std::array<double, 3>{p(t), qt, qt * kappa_bar(t)};
+  }
 
   // The event `name` happened at time t: the next phase waiting for it starts (and the paper's q
   // takes t_I+ or t_I-). Called by the body's event actions, or by tests.

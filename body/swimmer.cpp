@@ -227,6 +227,14 @@ Mat3 Swimmer::sample_inertia() const {
   return J;
 }
 
+std::vector<std::pair<std::string, double>> Swimmer::series(const Placement& where) const {
+  std::vector<std::pair<std::string, double>> out;
+  if (const auto w = law_->weights(t_)) out = {{"p", (*w)[0]}, {"q", (*w)[1]}, {"q_kappa_bar_1_m", (*w)[2]}};
+  const Vec3 tail = where.x + where.q * (position_of(Vec3(length_, 0, 0)) - where.c0);
+  out.insert(out.end(), {{"tail_x_m", tail.x()}, {"tail_y_m", tail.y()}, {"tail_z_m", tail.z()}});
+  return out;
+}
+
 std::string Swimmer::describe() const {
   return fmt::format("swimmer {}: length {:g} m, {} vertices, {} mass samples, {}", name_, length_, reference_vertices_.size(),
                      sample_.size(), law_->describe());

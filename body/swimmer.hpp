@@ -52,6 +52,10 @@ class Swimmer final : public Kinematics {
   void set_time(double t) override;
   bool deforms() const override { return true; }
   double signed_distance(const Vec3& s) const override { return shape_.signed_distance(s); }
+  Vec3 surface_normal(const Vec3& s, double) const override { return shape_.distance_gradient(s); }
+  std::optional<double> signed_distance_within(const Vec3& s, double radius) const override {
+    return shape_.signed_distance_within(s, radius);
+  }
   Vec3 deformation_velocity(const Vec3& s) const override;
   MassProperties mass_properties() const override { return shape_.mass_properties(); }
   Mat3 inertia_rate() const override { return inertia_rate_; }
@@ -59,6 +63,8 @@ class Swimmer final : public Kinematics {
   std::string describe() const override;
   void state(lbm::StateArchive& a) override;
   void constrain(RigidBody& dynamics) override { law_->constrain(dynamics); }
+  // p, q and q kappa_bar where the law has them, and the tail's end (the midline's at s = L) in the world.
+  std::vector<std::pair<std::string, double>> series(const Placement& where) const override;
 
   // At the current time, unit density, body frame, about the reference centroid c, over the samples:
   Vec3 momentum() const;                     // sum m u_def

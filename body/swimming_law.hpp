@@ -2,7 +2,9 @@
 // Swimming laws (DESIGN 4): the curvature kappa(s, t) imposed on a swimmer's midline, s the arc
 // length from the head (m), t the time (s). A law is a pure function of (s, t); what switches it
 // (the paper's schedule of p and q, events) wraps it from outside.
+#include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "lbm/state.hpp"
@@ -24,6 +26,11 @@ class SwimmingLaw {
   virtual void constrain(RigidBody& dynamics) { (void)dynamics; }
   // Checkpoints: what the law carries beyond the time (the times its phases started).
   virtual void state(lbm::StateArchive& a) { (void)a; }
+  // p, q and q kappa_bar (1/m) at time t, for laws of the form (28).
+  virtual std::optional<std::array<double, 3>> weights(double t) const {
+    (void)t;
+    return std::nullopt;
+  }
 };
 
 // The paper's law (26)-(28) with constant p and q: kappa = p kappa_swim(s, t) + q kappa_bar,
@@ -35,6 +42,7 @@ class WaveCurvatureLaw final : public SwimmingLaw {
       : wave_(wave), p_(p), q_(q), kappa_bar_(kappa_bar) {}
   double curvature(double s, double t) const override { return (p_ != 0 ? p_ * wave_.curvature(s, t) : 0.0) + q_ * kappa_bar_; }
   double time_scale() const override { return wave_.frequency > 0 ? 1 / wave_.frequency : 1.0; }
+  std::optional<std::array<double, 3>> weights(double) const override { return std::array<double, 3>{p_, q_, q_ * kappa_bar_}; }
   std::string describe() const override;
   const WaveLaw& wave() const { return wave_; }
 

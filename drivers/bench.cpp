@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <fstream>
 #include <iostream>
@@ -297,6 +299,112 @@ void bench_body(const BenchOptions& o, Rows& rows) {
     }
 }
 
+// The paper's dolphin case (sec. 3: 16 x 12 x 4 m, the surface at y = 4.5 m, the dolphin 4.5 m below it
+// swimming up at 4 m/s, 60 degrees from the horizontal, by the paper's schedule) at dx, with or
+// without the dolphin, read from a case file as a user's would be.
+std::unique_ptr<Model> dolphin_case(double dx, const std::string& precision, bool with_body) {
+  std::string text = fmt::format(R"([case]
+name = "bench_dolphin"
+[domain]
+size = [16.0, 12.0, 4.0]
+origin = [-12.0, -3.0, -2.0]
+dx = {}
+[fluids]
+water = {{ density = 1000.0, dynamic_viscosity = 1.0e-3 }}
+air = {{ density = 1.2, dynamic_viscosity = 1.87e-5 }}
+surface_tension = 0.0728
+[les]
+model = "vreman"
+[time]
+peak_speed = 24.0
+lattice_velocity = 0.047
+end_time = 3.0
+[lattice]
+velocity_set = "D3Q27"
+precision = "{}"
+[forcing]
+acceleration = [0.0, -9.81, 0.0]
+[boundary]
+x_min = "periodic"
+x_max = "periodic"
+y_min = "no_slip"
+y_max = "free_slip"
+z_min = "periodic"
+z_max = "periodic"
+[initial.water]
+shapes = [{{ type = "half_space", point = [0.0, 4.5, 0.0], normal = [0.0, 1.0, 0.0] }}]
+)", dx, precision);
+  if (with_body)
+    text += R"([body]
+shape = "dolphin"
+length = 3.0
+density = 1000.0
+position = [0.0, 0.0, 0.0]
+orientation = [0.8660254037844387, 0.0, 0.0, -0.5]
+velocity = [0.0, 4.0, 0.0]
+wall = "free_slip"
+virtual_mass = 1.0
+[body.swimming]
+law = "wave"
+schedule = "paper"
+surface = 4.5
+)";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / fmt::format("leap_bench_dolphin_{}", getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "case.toml") << text;
+  const CaseSpec c = read_case(dir);
+  std::filesystem::remove_all(dir);
+  return make_model(c, derive_conversion(c));
+}
+
+// The deforming dolphin's cost per step (its kinematics: midline, Procrustes, surface and inertia;
+// the map with its narrow band; ghost targets, forcing, load, CVODE) as a fraction of the same case's
+// fluid step without it, at dx = 0.1 and 0.05 m; alternating rounds as in bench_body.
+void bench_swimmer(const BenchOptions& o, Rows& rows) {
+  for (double dx : {0.1, 0.05})
+    for (const auto& prec : o.precisions) {
+      auto fluid = dolphin_case(dx, prec, false);
+      auto coupled_model = dolphin_case(dx, prec, true);
+      const double cells = double(fluid->cells());
+      for (int t : o.threads) {
+        omp_set_num_threads(t);
+        constexpr int rounds = 5;
+        std::vector<double> t0s, t1s, costs;
+        long s0 = 0, s1 = 0;
+        for (int r = 0; r < rounds; ++r) {
+          const auto [n0, e0] = time_steps([&] { fluid->step(); }, o.min_time / rounds);
+          const auto [n1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time / rounds);
+          t0s.push_back(e0 / double(n0));
+          t1s.push_back(e1 / double(n1));
+          costs.push_back(t1s.back() / t0s.back() - 1);
+          s0 += n0;
+          s1 += n1;
+        }
+        const auto median = [](std::vector<double> v) {
+          std::sort(v.begin(), v.end());
+          return v[v.size() / 2];
+        };
+        const double t0 = median(t0s), t1 = median(t1s), cost = median(costs);
+        const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+        if (o.json) {
+          rows.json.push_back(fmt::format(
+              "{{\"model\": \"two-phase+swimmer\", \"case\": \"dolphin\", \"dx\": {}, \"precision\": \"{}\", \"threads\": {}, "
+              "\"cells\": {}, \"step_s_without_body\": {:.6f}, \"step_s_with_body\": {:.6f}, \"body_cost_fraction\": {:.4f}, "
+              "\"body_cost_fraction_min\": {:.4f}, \"body_cost_fraction_max\": {:.4f}, \"rounds\": {}, \"steps_without_body\": {}, "
+              "\"steps_with_body\": {}, \"compiled\": \"{}\"}}",
+              dx, prec, t, long(cells), t0, t1, cost, *lo, *hi, rounds, s0, s1, LEAP_ARCH_FLAGS));
+        } else {
+          std::cout << fmt::format("dolphin (dx = {:g} m, {:.3g} cells, D3Q15+D3Q27, {}, {} thread(s), median of {} alternating "
+                                   "rounds, {} + {} steps): fluid step {:.1f} ms ({:.1f} MLUPS), with the deforming dolphin "
+                                   "{:.1f} ms; the swimmer {:.1f}% of the fluid step, {:.1f} ms per step (rounds {:.1f} to {:.1f}%)\n",
+                                   dx, cells, prec, t, rounds, s0, s1, 1e3 * t0, cells / t0 / 1e6, 1e3 * t1, 100 * cost,
+                                   1e3 * cost * t0, 100 * *lo, 100 * *hi)
+                    << std::flush;
+        }
+      }
+    }
+}
+
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
@@ -313,6 +421,7 @@ int run_bench(const BenchOptions& o) {
   if (wants(o, "single-phase")) bench_single_phase(o, rows);
   if (wants(o, "two-phase")) bench_two_phase(o, rows);
   if (wants(o, "body")) bench_body(o, rows);
+  if (wants(o, "swimmer")) bench_swimmer(o, rows);
   if (o.json) {
     std::cout << "[\n";
     for (std::size_t i = 0; i < rows.json.size(); ++i) std::cout << "  " << rows.json[i] << (i + 1 < rows.json.size() ? ",\n" : "\n");

@@ -117,7 +117,9 @@ void BodyOutput::open(const std::filesystem::path& dir, std::optional<long> afte
   } else {
     series_.open(dir / "body.csv");
     series_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
-               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m\n";
+               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m";
+    for (const auto& [name, value] : kinematics_->series(body::Placement{})) series_ << "," << name;
+    series_ << "\n";
   }
   if (!series_) throw std::runtime_error("cannot write " + (dir / "body.csv").string());
   events_file_.open(dir / "events.csv");
@@ -153,6 +155,9 @@ void BodyOutput::state(lbm::StateArchive& a) {
   a.array("load_torque_sum", torque_sum_.data(), 3);
   a.value("load_steps", load_steps_);
   a.value("event_mass", mass_);
+  a.array("system_momentum_first", momentum_first_.data(), 3);
+  a.array("system_momentum_last", momentum_last_.data(), 3);
+  a.flag("system_momentum_known", have_momentum_);
   // The events: names as character codes separated by newlines, times, and 13 state values each.
   std::vector<double> names, times, states;
   for (const auto& h : events_) {
@@ -212,9 +217,12 @@ void BodyOutput::write_series(long step, double t, const body::Coupling& couplin
   torque_sum_.setZero();
   load_steps_ = 0;
   series_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
-                         "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+                         "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
                          step, t, s.x[0], s.x[1], s.x[2], s.q.w(), s.q.x(), s.q.y(), s.q.z(), e[0], e[1], e[2], v[0], v[1],
                          v[2], w[0], w[1], w[2], F[0], F[1], F[2], T[0], T[1], T[2]);
+  std::string extra;
+  for (const auto& [name, value] : coupling.body().kinematics().series(coupling.body().placement())) extra += fmt::format(",{:.9g}", value);
+  series_ << extra << "\n";
   series_.flush();
 }
 
@@ -233,7 +241,16 @@ std::string BodyOutput::summary(const body::Coupling& coupling) const {
       .add("covered_cells", long(coupling.field().cells.size()))
       .add("symmetry_factor", coupling.mirror_factor())
       .add("events", long(events_.size()));
+  if (have_momentum_)
+    j.add("system_momentum_first_kg_m_s", std::array<double, 3>{momentum_first_[0], momentum_first_[1], momentum_first_[2]})
+        .add("system_momentum_last_kg_m_s", std::array<double, 3>{momentum_last_[0], momentum_last_[1], momentum_last_[2]});
   return j.str(2);
+}
+
+void BodyOutput::system_momentum(const body::Vec3& P) {
+  if (!have_momentum_) momentum_first_ = P;
+  momentum_last_ = P;
+  have_momentum_ = true;
 }
 
 const body::EventHit* BodyOutput::first_event() const {

@@ -39,7 +39,8 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
 // body.csv, events.csv and the body's part of summary.json.
 class BodyOutput {
  public:
-  explicit BodyOutput(const BodySpec& spec) : first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {}
+  explicit BodyOutput(const BodySpec& spec)
+      : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {}
   // New files; or, continuing from step `after` (a restart), body.csv cut back to that step and
   // events.csv written anew from the restored events.
   void open(const std::filesystem::path& dir, std::optional<long> after = std::nullopt);
@@ -48,7 +49,11 @@ class BodyOutput {
   const std::vector<body::EventHit>& events() const { return events_; }
   // After each step: the load it applied and the events it passed.
   void record(const body::Loads& loads, const std::vector<body::EventHit>& hits, double mass);
+  // A row of body.csv; the kinematics' own columns (Kinematics::series) follow the rigid ones.
   void write_series(long step, double t, const body::Coupling& coupling);
+  // The momentum of the fluid outside the body plus the body's (kg m/s) at a series output: the
+  // first and the last go to summary.json.
+  void system_momentum(const body::Vec3& P);
   std::string summary(const body::Coupling& coupling) const;
   // The first event that happened (nullptr before), and the first event of the case file.
   const body::EventHit* first_event() const;
@@ -66,6 +71,9 @@ class BodyOutput {
   long load_steps_ = 0;
   void write_event(const body::EventHit& h, double mass);
   std::vector<body::EventHit> events_;
+  std::shared_ptr<const body::Kinematics> kinematics_;
+  body::Vec3 momentum_first_ = body::Vec3::Zero(), momentum_last_ = body::Vec3::Zero();
+  bool have_momentum_ = false;
   std::ofstream series_, events_file_;
   double mass_ = 0;  // of the events' velocities
   BodyEventSpec first_event_;

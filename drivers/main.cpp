@@ -55,9 +55,11 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->check(CLI::IsMember({"bgk", "trt", "central_moment"}));
   b->add_option("--threads", bench.threads, "thread counts")->delimiter(',');
-  b->add_option("--models", bench.models, "single-phase,two-phase,body (body: the sphere-entry case with and without its body)")
+  b->add_option("--models", bench.models,
+                 "single-phase,two-phase,body,swimmer (body: the sphere-entry case with and without its body; swimmer: the "
+                 "paper's dolphin case at dx = 0.1 and 0.05 m with and without the deforming dolphin)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"single-phase", "two-phase", "body"}));
+      ->check(CLI::IsMember({"single-phase", "two-phase", "body", "swimmer"}));
   b->add_option("--min-time", bench.min_time, "seconds of timed stepping per configuration (--models body: per model, split over 5 alternating rounds)");
   b->add_flag("--json", bench.json, "machine-readable output, one row per configuration");
 

@@ -41,8 +41,8 @@ class Model {
     int event_axis = 1;
   };
   virtual std::optional<BodyReference> body_reference() const { return std::nullopt; }
-  // With a body: the momentum of the fluid outside it plus the body's (kg m/s), which a periodic box
-  // without gravity conserves.
+  // With a body: the momentum of the fluid outside it plus the body's (kg m/s), and the impulse its
+  // virtual mass holds back (body/coupling.hpp), which a periodic box without gravity conserves.
   virtual std::optional<std::array<double, 3>> system_momentum() { return std::nullopt; }
   // A blow-up the model detected itself (a body leaving the domain), or "".
   virtual std::string failure() const { return ""; }

@@ -66,6 +66,7 @@ class TwoPhaseModel final : public Model {
       output_ = std::make_unique<BodyOutput>(*c.body);
     }
     one_fluid_ = tp.one_fluid;
+    periodic_ = std::all_of(c.faces.begin(), c.faces.end(), [](const auto& f) { return f.type == lbm::FaceType::periodic; });
     const bool gravity = c.acceleration[0] != 0 || c.acceleration[1] != 0 || c.acceleration[2] != 0;
     const bool capillary = tp.capillary_start && tp.surface_tension > 0;
     balanced_forces_ = capillary && gravity ? "F_s + rho g" : capillary ? "F_s (surface tension)" : "rho g (gravity)";
@@ -87,12 +88,17 @@ class TwoPhaseModel final : public Model {
     if (output_) output_->open(dir, after);
   }
   void write_series(long step, double time) override {
-    if (output_) output_->write_series(step, time, *coupling_);
+    if (!output_) return;
+    body_->update();  // the shape at the dynamics' time, for the kinematics' columns (the next placement reuses it)
+    output_->write_series(step, time, *coupling_);
+    // In a periodic box, where it is conserved (without gravity): a pass over every cell.
+    if (periodic_)
+      if (const auto P = system_momentum()) output_->system_momentum(body::Vec3((*P)[0], (*P)[1], (*P)[2]));
   }
   std::string body_summary() const override { return output_ ? output_->summary(*coupling_) : ""; }
   std::optional<std::array<double, 3>> system_momentum() override {
     if (!coupling_) return std::nullopt;
-    const body::Vec3 P = coupling_->outside_fluid_momentum(fluid_) + body_->dynamics().state().P;
+    const body::Vec3 P = coupling_->outside_fluid_momentum(fluid_) + body_->dynamics().state().P + coupling_->held_impulse();
     return std::array<double, 3>{P[0], P[1], P[2]};
   }
   std::optional<BodyReference> body_reference() const override {
@@ -235,6 +241,7 @@ class TwoPhaseModel final : public Model {
   SolverAccess<Solver> fluid_;
   std::unique_ptr<body::ImmersedBody> body_;
   std::unique_ptr<body::Coupling> coupling_;
+  bool periodic_ = false;  // every face periodic
   std::unique_ptr<BodyOutput> output_;
   std::string failure_;
   bool one_fluid_ = false;

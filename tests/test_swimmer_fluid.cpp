@@ -72,8 +72,10 @@ std::array<double, 3> json_vec(const std::string& json, const std::string& key) 
 }  // namespace
 
 // Launched head first at 0.3 L/T and swimming: the momentum of the fluid outside the body plus the
-// body's stays within 2% of the initial M U over 5 beats (the internal-fluid terms of the load,
-// body/coupling.hpp, over a map that changes every step).
+// body's, with the impulse the virtual mass holds back, over 5 beats (the internal-fluid terms of
+// the load, body/coupling.hpp, over a map that changes every step). The swimmer's acceptance asks
+// for 2%; in uniform density the bookkeeping is exact, and 1.4e-13 of |P0| was measured, so the
+// test holds it to 1e-9. (Without the held impulse it moved by up to 2.4%.)
 TEST(SwimmerFluid, FreeEelConservesTheMomentumOfFluidAndBody) {
   const CaseSpec c = read_case(leap::tests::write_case("swimmer_fluid", "free_eel",
                                                        eel_in_periodic_water("law = \"anguilliform\"\nperiod = 1.0\n", "[-0.3, 0.0, 0.0]")));
@@ -99,7 +101,7 @@ TEST(SwimmerFluid, FreeEelConservesTheMomentumOfFluidAndBody) {
       std::printf("beat %d: P = (%.5g, %.5g, %.5g) kg m/s, drift %.3e of |P0|, body velocity %.4f m/s\n", beat, P[0], P[1], P[2],
                   drift, json_vec(model->body_summary(), "velocity_m_s")[0]);
   }
-  EXPECT_LT(worst, 0.02);
+  EXPECT_LT(worst, 1e-9);
 }
 
 // p = 0, q = 1: a constant curvature of 1.5 / L, so the body is bent and does not deform; started

@@ -2,7 +2,8 @@
 # The full versions and the Markdown report: /usr/bin/python3 validation/run.py --leap build/leap
 # The checks need /usr/bin/python3 with numpy, h5py and matplotlib.
 set(LEAP_VALIDATION_QUICK poiseuille shear_wave lid_driven_cavity contact_angle rayleigh_taylor kh_stress layered_poiseuille
-    laplace capillary_wave rigid_body sphere_drag ballistic sphere_entry)
+    laplace capillary_wave rigid_body sphere_drag ballistic sphere_entry anguilliform_swimmer dolphin_swim
+    dolphin_geometry)
 foreach(name IN LISTS LEAP_VALIDATION_QUICK)
   add_test(NAME validation.${name}.quick
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}/check.py --quick
