@@ -36,13 +36,7 @@ Vec3 ImmersedBody::surface_normal(const Vec3& x, double h) const {
     const Placement p = placement();
     return p.q * kin_->surface_normal(p.to_body(x), h);
   }
-  Vec3 n;
-  for (int a = 0; a < 3; ++a) {
-    Vec3 e = Vec3::Zero();
-    e[a] = h;
-    n[a] = signed_distance(x + e) - signed_distance(x - e);
-  }
-  return n;
+  return central_differences([this](const Vec3& p) { return signed_distance(p); }, x, h);
 }
 
 Vec3 ImmersedBody::velocity_at(const Vec3& x) const {

@@ -43,6 +43,18 @@ struct RigidMotion {
   Vec3 at(const Vec3& p) const { return velocity + angular_velocity.cross(p - centre); }
 };
 
+// f(x + h e_a) - f(x - h e_a) per axis a: twice h times the gradient of f.
+template <class F>
+Vec3 central_differences(const F& f, const Vec3& x, double h) {
+  Vec3 n;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 e = Vec3::Zero();
+    e[a] = h;
+    n[a] = f(x + e) - f(x - e);
+  }
+  return n;
+}
+
 class Kinematics {
  public:
   virtual ~Kinematics() = default;
@@ -62,13 +74,7 @@ class Kinematics {
   // deforming bodies (ImmersedBody::surface_normal): by default central differences over +-h (m); a
   // kinematics with a cheaper exact gradient overrides it.
   virtual Vec3 surface_normal(const Vec3& s, double h) const {
-    Vec3 n;
-    for (int a = 0; a < 3; ++a) {
-      Vec3 e = Vec3::Zero();
-      e[a] = h;
-      n[a] = signed_distance(s + e) - signed_distance(s - e);
-    }
-    return n;
+    return central_differences([this](const Vec3& p) { return signed_distance(p); }, s, h);
   }
   // m/s in the body frame at body-frame point s; read only where deforms().
   virtual Vec3 deformation_velocity(const Vec3& s) const = 0;

@@ -245,6 +245,38 @@ void bench_two_phase(const BenchOptions& o, Rows& rows) {
         }
 }
 
+// A model against the same case without its body, timed in alternating rounds so that a drift of
+// the machine's speed (a shared VM's neighbours, its clock) falls on both: a single back-to-back
+// pair gave a body cost of -0.3% and 33% in two runs of the same command here. The per-step times
+// are the medians over the rounds; the body cost is the median of the rounds' ratios (each pair
+// timed back to back), with their range.
+struct PairTiming {
+  static constexpr int rounds = 5;
+  double t0 = 0, t1 = 0, cost = 0, lo = 0, hi = 0;  // s per step without and with the body; t1 / t0 - 1
+  long s0 = 0, s1 = 0;                              // steps timed
+};
+PairTiming time_pair(Model& fluid, Model& coupled, double min_time) {
+  PairTiming p;
+  std::vector<double> t0s, t1s, costs;
+  for (int r = 0; r < PairTiming::rounds; ++r) {
+    const auto [n0, e0] = time_steps([&] { fluid.step(); }, min_time / PairTiming::rounds);
+    const auto [n1, e1] = time_steps([&] { coupled.step(); }, min_time / PairTiming::rounds);
+    t0s.push_back(e0 / double(n0));
+    t1s.push_back(e1 / double(n1));
+    costs.push_back(t1s.back() / t0s.back() - 1);
+    p.s0 += n0;
+    p.s1 += n1;
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  p.t0 = median(t0s), p.t1 = median(t1s), p.cost = median(costs);
+  const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+  p.lo = *lo, p.hi = *hi;
+  return p;
+}
+
 // The body coupling's cost (map, ghost targets, wetting cells, the forcing in the kernel,
 // the load, CVODE) per step, as a fraction of the same case's fluid step without the body.
 void bench_body(const BenchOptions& o, Rows& rows) {
@@ -254,29 +286,11 @@ void bench_body(const BenchOptions& o, Rows& rows) {
       auto coupled_model = sphere_entry_case(lat, prec, true);
       for (int t : o.threads) {
         omp_set_num_threads(t);
-        // Alternating rounds, each model timed in turn, so that a drift of the machine's speed (a
-        // shared VM's neighbours, its clock) falls on both: a single back-to-back pair gave a body
-        // cost of -0.3% and 33% in two runs of the same command here. The per-step times are the
-        // medians over the rounds; the body cost is the median of the rounds' ratios (each pair
-        // timed back to back), with their range beside it.
-        constexpr int rounds = 5;
-        std::vector<double> t0s, t1s, costs;
-        long s0 = 0, s1 = 0;
-        for (int r = 0; r < rounds; ++r) {
-          const auto [n0, e0] = time_steps([&] { fluid->step(); }, o.min_time / rounds);
-          const auto [n1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time / rounds);
-          t0s.push_back(e0 / double(n0));
-          t1s.push_back(e1 / double(n1));
-          costs.push_back(t1s.back() / t0s.back() - 1);
-          s0 += n0;
-          s1 += n1;
-        }
-        const auto median = [](std::vector<double> v) {
-          std::sort(v.begin(), v.end());
-          return v[v.size() / 2];
-        };
-        const double t0 = median(t0s), t1 = median(t1s), cost = median(costs), cells = 60.0 * 300 * 60;
-        const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+        const PairTiming pt = time_pair(*fluid, *coupled_model, o.min_time);
+        const double t0 = pt.t0, t1 = pt.t1, cost = pt.cost, cells = 60.0 * 300 * 60;
+        const int rounds = PairTiming::rounds;
+        const long s0 = pt.s0, s1 = pt.s1;
+        const double *lo = &pt.lo, *hi = &pt.hi;
         if (o.json) {
           rows.json.push_back(fmt::format(
               "{{\"model\": \"two-phase+body\", \"case\": \"sphere_entry\", \"lattice\": \"D3Q15+{}\", \"precision\": \"{}\", "
@@ -368,24 +382,11 @@ void bench_swimmer(const BenchOptions& o, Rows& rows) {
       const double cells = double(fluid->cells());
       for (int t : o.threads) {
         omp_set_num_threads(t);
-        constexpr int rounds = 5;
-        std::vector<double> t0s, t1s, costs;
-        long s0 = 0, s1 = 0;
-        for (int r = 0; r < rounds; ++r) {
-          const auto [n0, e0] = time_steps([&] { fluid->step(); }, o.min_time / rounds);
-          const auto [n1, e1] = time_steps([&] { coupled_model->step(); }, o.min_time / rounds);
-          t0s.push_back(e0 / double(n0));
-          t1s.push_back(e1 / double(n1));
-          costs.push_back(t1s.back() / t0s.back() - 1);
-          s0 += n0;
-          s1 += n1;
-        }
-        const auto median = [](std::vector<double> v) {
-          std::sort(v.begin(), v.end());
-          return v[v.size() / 2];
-        };
-        const double t0 = median(t0s), t1 = median(t1s), cost = median(costs);
-        const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+        const PairTiming pt = time_pair(*fluid, *coupled_model, o.min_time);
+        const double t0 = pt.t0, t1 = pt.t1, cost = pt.cost;
+        const int rounds = PairTiming::rounds;
+        const long s0 = pt.s0, s1 = pt.s1;
+        const double *lo = &pt.lo, *hi = &pt.hi;
         if (o.json) {
           rows.json.push_back(fmt::format(
               "{{\"model\": \"two-phase+swimmer\", \"case\": \"dolphin\", \"dx\": {}, \"precision\": \"{}\", \"threads\": {}, "

@@ -25,22 +25,7 @@ namespace {
 
 fs::path write_case(const std::string& name, const std::string& text) { return leap::tests::write_case("body_test", name, text); }
 
-// The three numbers of "key": [a, b, c] in summary JSON text. (Plain parsing: std::regex here tripped
-// a false -Wmaybe-uninitialized of GCC 12 in the sanitizer build.)
-std::array<double, 3> json_vec(const std::string& json, const std::string& key) {
-  const std::string tag = "\"" + key + "\": [";
-  const std::size_t p = json.find(tag);
-  EXPECT_NE(p, std::string::npos) << key << " in " << json;
-  std::array<double, 3> v{0, 0, 0};
-  if (p == std::string::npos) return v;
-  const char* c = json.c_str() + p + tag.size();
-  for (int k = 0; k < 3; ++k) {
-    char* end = nullptr;
-    v[std::size_t(k)] = std::strtod(c, &end);
-    c = end + (k < 2 ? 2 : 0);  // skip ", "
-  }
-  return v;
-}
+using leap::tests::json_vec;
 
 // 20^3 cells of 1 mm, a sphere of radius 5 mm at the centre, water (or air) everywhere; dt = 1e-4 s
 // (gravity 9.8e-5 in lattice units).

@@ -32,16 +32,7 @@ kinematic_viscosity = 2.0e-3
 peak_speed = 1.0
 lattice_velocity = 0.08
 end_time = 10.0
-[lattice]
-velocity_set = "D3Q27"
-[boundary]
-x_min = "periodic"
-x_max = "periodic"
-y_min = "periodic"
-y_max = "periodic"
-z_min = "periodic"
-z_max = "periodic"
-[body]
+)" + leap::tests::kPeriodicD3Q27 + R"([body]
 shape = "eel"
 length = 1.0
 density = 1000.0
@@ -53,21 +44,7 @@ samples = 4000
 )" + swimming;
 }
 
-// The first number of "key": [a, b, c] in summary JSON text, and the two after it.
-std::array<double, 3> json_vec(const std::string& json, const std::string& key) {
-  const std::string tag = "\"" + key + "\": [";
-  const std::size_t p = json.find(tag);
-  EXPECT_NE(p, std::string::npos) << key << " in " << json;
-  std::array<double, 3> v{0, 0, 0};
-  if (p == std::string::npos) return v;
-  const char* c = json.c_str() + p + tag.size();
-  for (int k = 0; k < 3; ++k) {
-    char* end = nullptr;
-    v[std::size_t(k)] = std::strtod(c, &end);
-    c = end + (k < 2 ? 2 : 0);  // skip ", "
-  }
-  return v;
-}
+using leap::tests::json_vec;
 
 }  // namespace
 

@@ -11,6 +11,8 @@ Reported against their sources: the speed curve; the Strouhal number St = f A_ta
 peak-to-peak excursion across the swimming direction over the last beat); the fluke-beat frequency of the
 Rohr & Fish (2004) regression f = 0.89 U / L + 0.59 at LEAP's speed; Tanaka et al. (2019), 5.0 to 8.7 m/s in
 0.7 s; the paper, 4 to 6.4 m/s while the dolphin swims up.
+Also run, reported only: wall = "free_slip" at dx = 0.1 m (the surface pressure alone: no friction, and a
+load that does not conserve fluid plus body momentum).
 Quick (ctest): dx = 0.2 m over 0.25 s (one beat after the ramp); required: stable, momentum within 2 %.
 """
 import os
@@ -41,16 +43,19 @@ def last_beat(b):
     return (t >= t[-1] - 1.0 / F) & (t <= t[-1])
 
 
-def run(args, res, name, over, ax_u):
+def run(args, res, name, over, ax_u, required=True):
     out, summary = common.run_leap(args.leap, CASE, "dolphin_swim/" + name, over)
     b = common.read_csv_table(os.path.join(out, "body.csv"))
-    res.require("dolphin_swim %s: the run completes" % name, summary.get("status"), "completed",
-                "stable body and fluid (the swimmer's acceptance)", summary.get("status") == "completed")
     body = summary["body"]
     p0, p1 = np.array(body["system_momentum_first_kg_m_s"]), np.array(body["system_momentum_last_kg_m_s"])
     drift = float(np.linalg.norm(p1 - p0) / np.linalg.norm(p0))
-    res.require("dolphin_swim %s: fluid + body momentum change / start" % name, drift, "< %g" % MOMENTUM_TOL,
-                SOURCE_MOMENTUM, drift < MOMENTUM_TOL)
+    if required:
+        res.require("dolphin_swim %s: the run completes" % name, summary.get("status"), "completed",
+                    "stable body and fluid (the swimmer's acceptance)", summary.get("status") == "completed")
+        res.require("dolphin_swim %s: fluid + body momentum change / start" % name, drift, "< %g" % MOMENTUM_TOL,
+                    SOURCE_MOMENTUM, drift < MOMENTUM_TOL)
+    else:
+        res.report("dolphin_swim %s: fluid + body momentum change / start" % name, drift)
     u = forward_speed(b)
     ax_u.plot(b["time_s"], u, lw=0.8, label=name)
     res.report("dolphin_swim %s: run time" % name, float(summary["wall_time_s"]), note="s wall")
@@ -83,6 +88,8 @@ def main():
                    "the law's f = 4 Hz")
         ax_tail.plot(t, b["tail_y_m"] - b["y_m"], lw=0.8, label="tail - centre of mass, y")
         ax_tail.plot(t, b["p"], lw=0.8, label="p")
+        bf, uf = run(args, res, "dx0.1_free_slip", {"body.wall": "free_slip"}, ax_u, required=False)
+        res.report("dolphin_swim dx0.1_free_slip: mean speed over the last beat (m/s)", float(np.mean(uf[last_beat(bf)])))
         run(args, res, "dx0.05", {"domain.dx": 0.05, "domain.size": [9.0, 4.0, 3.0], "domain.origin": [-7.0, -2.0, -1.5],
                                   "time.end_time": 0.3}, ax_u)
     ax_u.axhline(U0, color="0.6", lw=0.8)
