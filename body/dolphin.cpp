@@ -64,7 +64,7 @@ struct Fin {
 };
 
 // clang-format off
-// Dorsal fin over 0.45-0.65 L, 0.09 L high (the ranges: 0.45-0.65 L, 0.08-0.1 L), its
+// Dorsal fin over 0.45-0.65 L, 0.09 L high (LEAP's design ranges: 0.45-0.65 L, 0.08-0.1 L), its
 // highest point at 3/4 of its root so that it sweeps back (falcate, Weber et al. 2009); plateau and
 // flare (LEAP's choice) give at 3 m 1.1 cm at its tip and 9 cm at the thickest of its root.
 constexpr Fin kDorsal{.start = 0.45, .peak = 0.60, .end = 0.65, .height = 0.09,

@@ -35,16 +35,16 @@ inline constexpr double kDolphinPaperVolume =
     0.316;  // m^3: 316 kg at 1000 kg/m^3 (the paper, sec. 3.1)
 inline constexpr DolphinRange kDolphinFineness{4.5, 5.5};  // L / max diameter (Fish & Rohr 1999)
 inline constexpr DolphinRange kDolphinThickestStation{0.35, 0.45};  // / L (Fish & Rohr 1999)
-// Tail stock: laterally compressed (Fish & Rohr 1999); the issue asks height / width >= 1.8 over
+// Tail stock: laterally compressed (Fish & Rohr 1999); LEAP's design bound is height / width >= 1.8 over
 // 0.8-0.9 L.
 inline constexpr DolphinRange kDolphinTailStock{0.8, 0.9};  // / L
 inline constexpr double kDolphinTailStockMinRatio = 1.8;
 inline constexpr DolphinRange kDolphinFlukeSpan{0.2, 0.3};  // tip to tip / L (Fish 1998)
 inline constexpr DolphinRange kDolphinFlukeAspectRatio{
     3.0, 4.0};  // span^2 / area (Fish 1998; Divkovic 2005)
-inline constexpr double kDolphinFlukeMaxThickness = 0.03;  // / L (the issue: 0.02-0.03 L or less)
-inline constexpr DolphinRange kDolphinDorsalFinHeight{0.08, 0.10};  // / L (the issue)
-inline constexpr DolphinRange kDolphinFlipperReach{0.12, 0.15};     // / L from the body (the issue)
+inline constexpr double kDolphinFlukeMaxThickness = 0.03;  // / L (LEAP's design bound: 0.03 L or less)
+inline constexpr DolphinRange kDolphinDorsalFinHeight{0.08, 0.10};  // / L (LEAP's design range)
+inline constexpr DolphinRange kDolphinFlipperReach{0.12, 0.15};     // / L from the body (LEAP's design range)
 
 struct DolphinOptions {
   double length = kDolphinPaperLength;  // m, rostrum tip to fluke notch

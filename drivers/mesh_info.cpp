@@ -118,7 +118,7 @@ int mesh_dolphin(const body::DolphinOptions& options, const std::filesystem::pat
   const double volume_target = lb::kDolphinPaperVolume * std::pow(L / lb::kDolphinPaperLength, 3);
   const double volume_error = r.volume / volume_target - 1;
   constexpr double water = 1000.0;                // kg/m^3, the paper's density (sec. 3.1)
-  constexpr double volume_tolerance = 0.03;       // the issue: within 3%
+  constexpr double volume_tolerance = 0.03;       // LEAP's tolerance: within 3%
   const auto range = [](const lb::DolphinRange& t) { return fmt::format("{:g}-{:g}", t.lo, t.hi); };
   out << "dolphin shape (sources: validation/dolphin_geometry/README.md):\n";
   out << fmt::format("  length: {:g} m\n", L);

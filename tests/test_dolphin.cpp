@@ -94,7 +94,7 @@ TEST(DolphinMesh, ClosedOnCoarseAndOddGrids) {
 }
 
 TEST(DolphinMesh, VolumeMatchesThePaperMass) {
-  // 316 kg at 1000 kg/m^3 for L = 3 m (the paper, sec. 3.1); within 3%, as the issue asks.
+  // 316 kg at 1000 kg/m^3 for L = 3 m (the paper, sec. 3.1); within 3%, the project's tolerance for the generated shape.
   constexpr double tolerance = 0.03;
   EXPECT_NEAR(measures().volume, lb::kDolphinPaperVolume, tolerance * lb::kDolphinPaperVolume);
 }
@@ -107,13 +107,13 @@ TEST(DolphinMesh, FinenessAndThickestSectionAsFishAndRohr) {
 }
 
 TEST(DolphinMesh, TailStockIsLaterallyCompressed) {
-  // Height / width over 0.8-0.9 L at least 1.8 (Fish & Rohr 1999: compressed; the issue's bound).
+  // Height / width over 0.8-0.9 L at least 1.8 (Fish & Rohr 1999: compressed; LEAP's design bound).
   EXPECT_GE(measures().tail_stock_ratio, lb::kDolphinTailStockMinRatio);
 }
 
 TEST(DolphinMesh, FlukesSpanAQuarterOfTheLengthThinAndSweptBack) {
   const double L = dolphin().length;
-  // Span 0.2-0.3 L and aspect ratio 3-4 (Fish 1998); thin (the issue: at most 0.03 L).
+  // Span 0.2-0.3 L and aspect ratio 3-4 (Fish 1998); thin (LEAP's design bound: at most 0.03 L).
   EXPECT_TRUE(lb::kDolphinFlukeSpan.contains(measures().fluke_span / L))
       << measures().fluke_span / L;
   EXPECT_TRUE(lb::kDolphinFlukeAspectRatio.contains(measures().fluke_aspect_ratio))

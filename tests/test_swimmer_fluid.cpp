@@ -11,6 +11,7 @@
 #include "case_files.hpp"
 #include "drivers/case_spec.hpp"
 #include "drivers/model.hpp"
+#include "drivers/toml_reader.hpp"
 #include "drivers/units.hpp"
 
 using namespace leap::drivers;
@@ -97,4 +98,41 @@ TEST(SwimmerFluid, BentStillBodyStaysAtRest) {
   EXPECT_LT(std::hypot(P[0], P[1], P[2]), 1e-9 * M * 0.3);
   const auto U = json_vec(model->body_summary(), "velocity_m_s");
   EXPECT_LT(std::hypot(U[0], U[1], U[2]), 1e-9 * 0.3);
+}
+
+// A user's mesh swims in the frame its case gives: the box [1, 3] x [-0.5, 0.5] x [0, 0.5] m with its
+// head at (1, 0, 0.25) and its midline along +x, bending towards +y, is moved so that the head sits at
+// the origin (p = 0: the shape stays the reference); its length defaults to its extent along the axis.
+// A bending direction that is not normal to the axis is refused with the file, the line and the key.
+TEST(SwimmerFluid, UserMeshSwimsInTheFrameItsCaseGives) {
+  const std::string mesh = std::string(LEAP_TEST_DATA) + "/meshes/box_2x1x0.5.stl";
+  auto text = [&](const std::string& bending) {
+    return eel_in_periodic_water("law = \"wave\"\namplitude = 0.1\nfrequency = 1.0\np = 0.0\nhead = [1.0, 0.0, 0.25]\naxis = [1.0, 0.0, 0.0]\n"
+                                 "bending = " + bending + "\n",
+                                 "[0.0, 0.0, 0.0]");
+  };
+  auto with_mesh = [&](std::string t) {
+    t.replace(t.find("shape = \"eel\"\nlength = 1.0"), 26, "shape = \"mesh\"\nfile = \"" + mesh + "\"");
+    return t;
+  };
+  const CaseSpec c = read_case(leap::tests::write_case("swimmer_fluid", "user_mesh", with_mesh(text("[0.0, 1.0, 0.0]"))));
+  const auto& k = *c.body->kinematics;
+  ASSERT_TRUE(k.deforms());
+  const leap::body::Aabb b = k.bounds();
+  const leap::body::Vec3 lo(0.0, -0.5, -0.25), hi(2.0, 0.5, 0.25);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(b.lo[a], lo[a], 1e-12) << a;
+    EXPECT_NEAR(b.hi[a], hi[a], 1e-12) << a;
+  }
+  EXPECT_NEAR(k.mass_properties().volume, 1.0, 1e-12);
+  EXPECT_NE(k.describe().find("length 2 m"), std::string::npos) << k.describe();
+  try {
+    read_case(leap::tests::write_case("swimmer_fluid", "user_mesh_bad", with_mesh(text("[1.0, 1.0, 0.0]"))));
+    ADD_FAILURE() << "a bending direction along the axis was accepted";
+  } catch (const CaseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("case.toml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("bending"), std::string::npos) << m;
+    EXPECT_NE(m.find("normal to axis"), std::string::npos) << m;
+  }
 }
