@@ -66,8 +66,11 @@ case "$cmd" in
     # shellcheck disable=SC2086
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-asan -j "${LEAP_JOBS:-$(nproc)}" --target leap_tests
+    # Without the free eel's 1,500 fluid steps: 321 s under the sanitizers (measured), and the same
+    # swimmer coupling runs there in SwimmerFluid.BentStillBodyStaysAtRest; the eel's momentum is
+    # checked in ctest above.
     exec env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      build-asan/tests/leap_tests --gtest_brief=1 ;;
+      build-asan/tests/leap_tests --gtest_brief=1 --gtest_filter=-SwimmerFluid.FreeEelConservesTheMomentumOfFluidAndBody ;;
   validate)
     build
     exec /usr/bin/python3 validation/run.py --leap build/leap "$@" ;;

@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kL = 1.0, kT = 1.0;  // the eel of unit length and period
 
-std::unique_ptr<lb::Swimmer> make_eel_swimmer(std::shared_ptr<lb::SwimmingLaw> law, int samples = 8000) {
+std::unique_ptr<lb::Swimmer> make_eel_swimmer(std::shared_ptr<lb::SwimmingLaw> law, int samples = 3000) {
   lb::TriangleMesh m = lb::make_eel(kL, 120, 32);
   lb::require_closed(m, "eel");
   lb::SwimmerOptions o;
@@ -87,7 +87,7 @@ TEST(EelShape, VolumeMatchesTheSectionIntegral) {
 // sqrt(N) eps L / (2 delta) = 8e-11 of M U for N = 8,000 (3e-11 measured); a missing translation
 // or rotation would leave order 1.
 TEST(Swimmer, DeformationCarriesNoMomentum) {
-  auto eel = make_eel_swimmer(anguilliform());
+  auto eel = make_eel_swimmer(anguilliform(), 8000);
   for (double t : {0.35, 0.8, 1.3, 2.05}) {
     eel->set_time(t);
     const double M = eel->sample_volume(), U = tail_speed(*eel);
