@@ -10,7 +10,11 @@ namespace {
 // One cell of the map: B, V, u_s and, within 2 cells of the surface, its SolidSurfaceCell with the
 // probe's trilinear stencil (lbm/solid.hpp). psi: the cell centre's signed distance
 // in cells.
-void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, double psi, lbm::SolidField& field) {
+// Cells are written only by the brick that holds them (so bricks map in parallel); the new covered
+// cells and surface cells go to `cells` and `surface`. normal: the outward unit normal from the
+// distance query, or zero (then the body's surface_normal).
+void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, double psi, const Vec3& normal, double outside,
+              lbm::SolidField& field, std::vector<std::size_t>& cells, std::vector<lbm::SolidSurfaceCell>& surface) {
   const lbm::Block& b = g.block;
   const std::size_t N = b.padded_cells();
   const double dx = g.units.dx, to_lattice = g.units.velocity_scale();
@@ -18,15 +22,15 @@ void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, doub
   if (V <= 0) return;
   const Vec3 c = g.cell_centre(x, y, z);
   const std::size_t k = b.index(x, y, z);
-  if (field.volume[k] == 0) field.cells.push_back(k);
+  if (field.volume[k] == 0) cells.push_back(k);
   field.volume[k] = std::max(field.volume[k], V);
-  if (psi >= 0) return;
+  if (psi >= outside) return;
   field.fraction[k] = 1;
   const Vec3 us = body.velocity_at(c) * to_lattice;
   for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
   if (psi <= -2) return;
   // Outward normal: the signed distance's gradient (by default central differences over a quarter cell).
-  Vec3 nrm = body.surface_normal(c, 0.25 * dx);
+  Vec3 nrm = normal.squaredNorm() > 0 ? normal : body.surface_normal(c, 0.25 * dx);
   if (nrm.norm() == 0) return;
   nrm.normalize();
   lbm::SolidSurfaceCell s;
@@ -54,12 +58,12 @@ void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, doub
     s.source[std::size_t(corner)] = b.index(i0[0] + dx_, i0[1] + dy_, i0[2] + dz_);
     s.weight[std::size_t(corner)] = (dx_ ? f[0] : 1 - f[0]) * (dy_ ? f[1] : 1 - f[1]) * (dz_ ? f[2] : 1 - f[2]);
   }
-  field.surface.push_back(s);
+  surface.push_back(s);
 }
 
 }  // namespace
 
-void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
+void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field, double forced_outside) {
   const lbm::Block& b = g.block;
   const std::size_t N = b.padded_cells();
   if (field.fraction.size() != N) field.resize(N, field.sets_pressure);
@@ -73,44 +77,87 @@ void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field) {
   }
   const std::size_t first_surface = field.surface.size();
   // Bricks of 4^3 cells: the signed distance is a distance (1-Lipschitz), so a brick whose centre
-  // lies more than its half-diagonal plus a cell outside the body holds no covered cell (V > 0
-  // needs psi < 1/2), and one that far inside the surface band (psi <= -2) holds only cells with
-  // B = V = 1; only the bricks in between are queried cell by cell.
+  // lies more than its half-diagonal plus a cell outside the body holds no covered or forced cell
+  // (V > 0 needs psi < 1/2, the forcing psi < forced_outside < 1), and one that far inside the
+  // surface band (psi <= -2) holds only cells with B = V = 1; only the bricks in between are queried
+  // cell by cell.
   constexpr int kBrick = 4;
   // A cell lies within sqrt(3) (kBrick - 1) / 2 cells of its brick's centre; the exact distance is
   // needed within 2 cells (the surface band) and 1/2 (the volume fraction).
   const double far = std::sqrt(3.0) * (kBrick - 1) / 2 + 0.1;
   const double to_lattice = g.units.velocity_scale();
+  std::vector<std::array<int, 3>> bricks;
   for (int z0 = lo[2]; z0 <= hi[2]; z0 += kBrick)
     for (int y0 = lo[1]; y0 <= hi[1]; y0 += kBrick)
-      for (int x0 = lo[0]; x0 <= hi[0]; x0 += kBrick) {
-        const int x1 = std::min(x0 + kBrick - 1, hi[0]), y1 = std::min(y0 + kBrick - 1, hi[1]), z1 = std::min(z0 + kBrick - 1, hi[2]);
-        const Vec3 centre = g.origin + dx * Vec3(0.5 * (x0 + x1) + 0.5, 0.5 * (y0 + y1) + 0.5, 0.5 * (z0 + z1) + 0.5);
-        const double reach = 0.5 * std::sqrt(double((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0))) + 1.0;
-        const double psi_c = body.signed_distance(centre) / dx;  // cells
-        if (psi_c - reach >= 0.5) continue;
-        const bool interior = psi_c + reach <= -2;
+      for (int x0 = lo[0]; x0 <= hi[0]; x0 += kBrick) bricks.push_back({x0, y0, z0});
+  // Each thread collects its new cells; the lists are sorted below, so the map does not depend on
+  // the number of threads.
+#pragma omp parallel
+  {
+    std::vector<std::size_t> cells;
+    std::vector<lbm::SolidSurfaceCell> surface;
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t i = 0; i < bricks.size(); ++i) {
+      const int x0 = bricks[i][0], y0 = bricks[i][1], z0 = bricks[i][2];
+      const int x1 = std::min(x0 + kBrick - 1, hi[0]), y1 = std::min(y0 + kBrick - 1, hi[1]), z1 = std::min(z0 + kBrick - 1, hi[2]);
+      const Vec3 centre = g.origin + dx * Vec3(0.5 * (x0 + x1) + 0.5, 0.5 * (y0 + y1) + 0.5, 0.5 * (z0 + z1) + 0.5);
+      const double reach = 0.5 * std::sqrt(double((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) + (z1 - z0) * (z1 - z0))) + 1.0;
+      const double psi_c = body.signed_distance(centre) / dx;  // cells
+      if (psi_c - reach >= std::max(0.5, forced_outside)) continue;
+      const bool interior = psi_c + reach <= -2;
+      auto fill = [&](int x, int y, int z) {  // a cell at least 2 cells inside: B = V = 1
+        const std::size_t k = b.index(x, y, z);
+        if (field.volume[k] == 0) cells.push_back(k);
+        field.volume[k] = std::max(field.volume[k], 1.0);
+        field.fraction[k] = 1;
+        const Vec3 us = body.velocity_at(g.cell_centre(x, y, z)) * to_lattice;
+        for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
+      };
+      if (interior) {
         for (int z = z0; z <= z1; ++z)
           for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-              if (!interior) {
-                // Exact where the surface is within `far` of the cell; beyond, the cell has the sign of the
-                // brick's centre, which lies within `far` of it with no surface in between.
-                const auto d = body.signed_distance_within(g.cell_centre(x, y, z), far * dx);
-                if (d) {
-                  map_cell(body, g, x, y, z, *d / dx, field);
-                  continue;
-                }
-                if (psi_c > 0) continue;
-              }
-              const std::size_t k = b.index(x, y, z);
-              if (field.volume[k] == 0) field.cells.push_back(k);
-              field.volume[k] = std::max(field.volume[k], 1.0);
-              field.fraction[k] = 1;
-              const Vec3 us = body.velocity_at(g.cell_centre(x, y, z)) * to_lattice;
-              for (int a = 0; a < 3; ++a) field.velocity[a * N + k] = us[a];
-            }
+            for (int x = x0; x <= x1; ++x) fill(x, y, z);
+        continue;
       }
+      // Sub-bricks of 2^3 cells, whose cells lie within `half` of their centre: one whose centre lies
+      // `outer` or farther outside holds no cell with psi < max(1/2, forced_outside); one `inner` or
+      // farther inside only cells with psi <= -2. Beyond `bound` of the surface, where the bounded
+      // query finds nothing, the sub-brick has the sign of the brick's centre (within `far` of it).
+      const double half = std::sqrt(3.0) / 2, outer = std::max(0.5, forced_outside) + half, inner = 2 + half;
+      const double bound = std::max(outer, inner) + 0.01;
+      for (int sz = z0; sz <= z1; sz += 2)
+        for (int sy = y0; sy <= y1; sy += 2)
+          for (int sx = x0; sx <= x1; sx += 2) {
+            const int ex = std::min(sx + 1, x1), ey = std::min(sy + 1, y1), ez = std::min(sz + 1, z1);
+            const Vec3 sc = g.origin + dx * Vec3(0.5 * (sx + ex) + 0.5, 0.5 * (sy + ey) + 0.5, 0.5 * (sz + ez) + 0.5);
+            const auto ds = body.signed_distance_within(sc, bound * dx);
+            const double psi_s = ds ? *ds / dx : (psi_c > 0 ? bound : -bound);
+            if (psi_s >= outer) continue;
+            for (int z = sz; z <= ez; ++z)
+              for (int y = sy; y <= ey; ++y)
+                for (int x = sx; x <= ex; ++x) {
+                  if (psi_s <= -inner) {
+                    fill(x, y, z);
+                    continue;
+                  }
+                  // Exact where the surface is within `far` of the cell; beyond, the cell has the sign of
+                  // the brick's centre, which lies within `far` of it with no surface in between.
+                  Vec3 normal;
+                  const auto d = body.distance_and_normal_within(g.cell_centre(x, y, z), far * dx, normal);
+                  if (d) {
+                    map_cell(body, g, x, y, z, *d / dx, normal, forced_outside, field, cells, surface);
+                    continue;
+                  }
+                  if (psi_c <= 0) fill(x, y, z);
+                }
+          }
+    }
+#pragma omp critical(leap_map_body)
+    {
+      field.cells.insert(field.cells.end(), cells.begin(), cells.end());
+      field.surface.insert(field.surface.end(), surface.begin(), surface.end());
+    }
+  }
   std::sort(field.cells.begin(), field.cells.end());
   std::sort(field.surface.begin() + std::ptrdiff_t(first_surface), field.surface.end(),
             [](const lbm::SolidSurfaceCell& p, const lbm::SolidSurfaceCell& q) { return p.cell < q.cell; });
@@ -177,7 +224,7 @@ Coupling::Coupling(ImmersedBody& body, const Grid& grid, const CouplingOptions& 
 
 void Coupling::map(FluidAccess& fluid) {
   field_.clear();
-  map_body(body_, grid_, field_);
+  map_body(body_, grid_, field_, options_.forced_outside);
   fluid.set_solid_surface(field_.surface);
 }
 

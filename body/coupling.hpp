@@ -79,16 +79,20 @@ class FluidAccess {
   virtual void set_solid(lbm::SolidField* field) = 0;
 };
 
-// Adds the body to the solid field (B = max over bodies where they overlap), interior cells only;
-// the field's `cells` and `surface` lists come out in increasing cell order. Only cells within the
+// Adds the body to the solid field (B = max over bodies where they overlap): the cells whose centres
+// lie inside the body, and those outside within forced_outside cells of the surface (their targets
+// come from the same linear profile as the ghost cells', here an interpolation between the wall and
+// the probe, so the wall stays at the surface; at 0.5 every cell the body covers in part is forced,
+// and a fin thinner than a cell still has a forced cell across it wherever a link crosses it
+// head-on); the field's `cells` and `surface` lists come out in increasing cell order. Only cells within the
 // body's world bounding box (plus the surface band) are visited, and bricks of cells that the
 // signed distance at their centre puts wholly inside or outside are filled without a query per
 // cell; the result is the same as a query per cell and does not depend on the thread count.
-void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field);
+void map_body(const ImmersedBody& body, const Grid& g, lbm::SolidField& field, double forced_outside = 0);
 
 // The target of a ghost cell (lbm/solid.hpp), linear through the wall velocity u_w at the surface
 // and the fluid velocity u_p at the probe, u_g = u_w - (u_p - u_w) d / 2 (d the cell's depth below
-// the surface); free slip: that for the normal component, the probe's tangential velocity.
+// the surface, negative outside it); free slip: that for the normal component, the probe's tangential velocity.
 std::array<double, 3> ghost_target(const lbm::SolidSurfaceCell& s, const std::array<double, 3>& u_probe, bool free_slip);
 // The fluid velocity at a surface cell's probe (trilinear).
 std::array<double, 3> probe_velocity(const lbm::SolidSurfaceCell& s, const std::vector<double>& u, std::size_t cells);
@@ -128,6 +132,9 @@ struct CouplingOptions {
   // The applied load lags the fluid's by C / (1 + C) of its last change, so fluid plus body momentum
   // is conserved up to that lag. 0 (the default) applies the load as it comes.
   double virtual_mass = 0;
+  // [body] forced_outside = b (cells): the cells whose centres lie outside the surface but within b
+  // of it are forced too, to the value between the wall and the probe (map_body).
+  double forced_outside = 0;
 };
 
 class Coupling {

@@ -31,6 +31,13 @@ Placement ImmersedBody::placement() const { return {dyn_->state().x, dyn_->state
 
 double ImmersedBody::signed_distance(const Vec3& x) const { return kin_->signed_distance(placement().to_body(x)); }
 
+std::optional<double> ImmersedBody::distance_and_normal_within(const Vec3& x, double radius, Vec3& normal) const {
+  const Placement p = placement();
+  const auto d = kin_->distance_and_normal_within(p.to_body(x), radius, normal);
+  normal = p.q * normal;
+  return d;
+}
+
 Vec3 ImmersedBody::surface_normal(const Vec3& x, double h) const {
   if (kin_->deforms()) {
     const Placement p = placement();

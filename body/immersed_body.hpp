@@ -41,6 +41,9 @@ class ImmersedBody {
   std::optional<double> signed_distance_within(const Vec3& x, double radius) const {
     return kin_->signed_distance_within(placement().to_body(x), radius);
   }
+  // signed_distance_within with, for a deforming body, its outward unit normal at x from the same
+  // query (Kinematics::distance_and_normal_within), zero otherwise.
+  std::optional<double> distance_and_normal_within(const Vec3& x, double radius, Vec3& normal) const;
   // The outward normal at world point x (not necessarily unit): a rigid body's by central
   // differences of signed_distance over +-h along the world axes; a deforming one's from its
   // kinematics (Kinematics::surface_normal).

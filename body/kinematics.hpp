@@ -70,6 +70,13 @@ class Kinematics {
     (void)radius;
     return signed_distance(s);
   }
+  // signed_distance_within, and where the kinematics finds it in the same query, the outward unit
+  // normal (the gradient of the distance) in `normal`; by default `normal` is set to zero, and the map
+  // asks surface_normal for it.
+  virtual std::optional<double> distance_and_normal_within(const Vec3& s, double radius, Vec3& normal) const {
+    normal = Vec3::Zero();
+    return signed_distance_within(s, radius);
+  }
   // The outward direction of the signed distance's gradient at s (not necessarily unit), read for
   // deforming bodies (ImmersedBody::surface_normal): by default central differences over +-h (m); a
   // kinematics with a cheaper exact gradient overrides it.

@@ -155,16 +155,37 @@ MeshTopology mesh_topology(const TriangleMesh& m) {
 MassProperties mesh_mass_properties(const TriangleMesh& m) {
   // Relative to a vertex of the mesh (not the file's origin) to keep the round-off small.
   const Vec3 o = m.vertices.empty() ? Vec3::Zero() : m.vertices[0];
+  // Sums over fixed blocks of faces, in parallel, then over the blocks in order: the result does not
+  // depend on the thread count.
+  constexpr std::size_t kBlock = 2048;
+  const long blocks = long((m.faces.size() + kBlock - 1) / kBlock);
+  struct Part {
+    double V = 0;
+    Vec3 first = Vec3::Zero();
+    Mat3 second = Mat3::Zero();
+  };
+  std::vector<Part> parts(static_cast<std::size_t>(blocks));
+#pragma omp parallel for schedule(static) if (blocks > 1)
+  for (long k = 0; k < blocks; ++k) {
+    Part& p = parts[std::size_t(k)];
+    const std::size_t end = std::min(m.faces.size(), std::size_t(k + 1) * kBlock);
+    for (std::size_t i = std::size_t(k) * kBlock; i < end; ++i) {
+      const auto& f = m.faces[i];
+      const Vec3 a = m.vertices[std::size_t(f[0])] - o, b = m.vertices[std::size_t(f[1])] - o, c = m.vertices[std::size_t(f[2])] - o;
+      const double v = a.dot(b.cross(c)) / 6.0;
+      const Vec3 s = a + b + c;
+      p.V += v;
+      p.first += v * s / 4.0;
+      p.second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+    }
+  }
   double V = 0;
   Vec3 first = Vec3::Zero();
   Mat3 second = Mat3::Zero();
-  for (const auto& f : m.faces) {
-    const Vec3 a = m.vertices[std::size_t(f[0])] - o, b = m.vertices[std::size_t(f[1])] - o, c = m.vertices[std::size_t(f[2])] - o;
-    const double v = a.dot(b.cross(c)) / 6.0;
-    const Vec3 s = a + b + c;
-    V += v;
-    first += v * s / 4.0;
-    second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+  for (const Part& p : parts) {
+    V += p.V;
+    first += p.first;
+    second += p.second;
   }
   MassProperties mp;
   mp.volume = V;
@@ -237,23 +258,33 @@ MeshShape::MeshShape(TriangleMesh m, std::string name) : mesh_(std::move(m)), na
 // Mass properties and the face, edge and vertex pseudonormals of the current vertices.
 void MeshShape::surface_changed() {
   mass_ = mesh_mass_properties(mesh_);
-  const std::size_t F = mesh_.faces.size();
-  face_normal_.resize(F);
-  edge_normal_.resize(F);
-  vertex_normal_.assign(mesh_.vertices.size(), Vec3::Zero());
-  for (std::size_t f = 0; f < F; ++f) {
-    face_normal_[f] = face_normal(mesh_, int(f)).normalized();
-    const auto& q = mesh_.faces[f];
+  const long F = long(mesh_.faces.size());
+  face_normal_.resize(std::size_t(F));
+  edge_normal_.resize(std::size_t(F));
+  corner_weight_.resize(std::size_t(F));
+#pragma omp parallel for schedule(static)
+  for (long f = 0; f < F; ++f) {
+    const Vec3 n = face_normal(mesh_, int(f)).normalized();
+    face_normal_[std::size_t(f)] = n;
+    const auto& q = mesh_.faces[std::size_t(f)];
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = mesh_.vertices[std::size_t(q[std::size_t(k)])];
       const Vec3 e1 = (mesh_.vertices[std::size_t(q[std::size_t((k + 1) % 3)])] - v).normalized();
       const Vec3 e2 = (mesh_.vertices[std::size_t(q[std::size_t((k + 2) % 3)])] - v).normalized();
-      const double angle = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0));
-      vertex_normal_[std::size_t(q[std::size_t(k)])] += angle * face_normal_[f];
+      corner_weight_[std::size_t(f)][std::size_t(k)] = std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * n;
     }
   }
-  for (const auto& [f0, f1, f, k] : edge_slot_)
+  // Vertex pseudonormals: the corners' angle-weighted normals added in face order, on one thread.
+  vertex_normal_.assign(mesh_.vertices.size(), Vec3::Zero());
+  for (long f = 0; f < F; ++f)
+    for (int k = 0; k < 3; ++k)
+      vertex_normal_[std::size_t(mesh_.faces[std::size_t(f)][std::size_t(k)])] += corner_weight_[std::size_t(f)][std::size_t(k)];
+  const long E = long(edge_slot_.size());
+#pragma omp parallel for schedule(static)
+  for (long e = 0; e < E; ++e) {
+    const auto& [f0, f1, f, k] = edge_slot_[std::size_t(e)];
     edge_normal_[std::size_t(f)][std::size_t(k)] = face_normal_[std::size_t(f0)] + face_normal_[std::size_t(f1)];
+  }
 }
 
 void MeshShape::set_vertices(const std::vector<Vec3>& vertices) {
@@ -262,17 +293,24 @@ void MeshShape::set_vertices(const std::vector<Vec3>& vertices) {
                     std::to_string(vertices.size()));
   mesh_.vertices = vertices;
   surface_changed();
-  // Refit: every node's box from its children's (nodes are stored parents first), leaves from their faces.
+  // Refit: the leaves from their faces (in parallel), then every other node from its children's
+  // (nodes are stored parents first).
+  const long nodes = long(nodes_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nodes; ++i) {
+    Node& n = nodes_[std::size_t(i)];
+    if (n.left >= 0) continue;
+    Aabb box;
+    for (int k = n.first; k < n.first + n.count; ++k)
+      for (int j = 0; j < 3; ++j) box.add(mesh_.vertices[std::size_t(mesh_.faces[std::size_t(order_[std::size_t(k)])][std::size_t(j)])]);
+    n.box = box;
+  }
   for (std::size_t i = nodes_.size(); i-- > 0;) {
     Node& n = nodes_[i];
+    if (n.left < 0) continue;
     Aabb box;
-    if (n.left < 0) {
-      for (int k = n.first; k < n.first + n.count; ++k)
-        for (int j = 0; j < 3; ++j) box.add(mesh_.vertices[std::size_t(mesh_.faces[std::size_t(order_[std::size_t(k)])][std::size_t(j)])]);
-    } else {
-      box.add(nodes_[std::size_t(n.left)].box);
-      box.add(nodes_[std::size_t(n.right)].box);
-    }
+    box.add(nodes_[std::size_t(n.left)].box);
+    box.add(nodes_[std::size_t(n.right)].box);
     n.box = box;
   }
 }
@@ -360,7 +398,7 @@ void MeshShape::closest(int node, const Vec3& p, double& best2, int& face, Vec3&
 
 double MeshShape::signed_distance(const Vec3& p) const { return *signed_distance_within(p, 1e150); }
 
-std::optional<double> MeshShape::signed_distance_within(const Vec3& p, double radius) const {
+std::optional<double> MeshShape::signed_distance_within(const Vec3& p, double radius, Vec3* gradient) const {
   double best2 = radius * radius;
   int face = -1, feature = 0;
   Vec3 point = Vec3::Zero();
@@ -371,24 +409,21 @@ std::optional<double> MeshShape::signed_distance_within(const Vec3& p, double ra
   if (feature == 0) normal = face_normal_[std::size_t(face)];
   else if (feature <= 3) normal = vertex_normal_[std::size_t(q[std::size_t(feature - 1)])];
   else normal = edge_normal_[std::size_t(face)][std::size_t(feature - 4)];
-  const double d = std::sqrt(best2);
-  return (p - point).dot(normal) < 0 ? -d : d;
+  const Vec3 d = p - point;
+  const bool inside = d.dot(normal) < 0;
+  if (gradient) {
+    const double n = d.norm();
+    if (n <= 1e-12 * (nodes_[0].box.hi - nodes_[0].box.lo).norm()) *gradient = normal.normalized();
+    else *gradient = inside ? Vec3(-d / n) : Vec3(d / n);
+  }
+  const double dist = std::sqrt(best2);
+  return inside ? -dist : dist;
 }
 
 Vec3 MeshShape::distance_gradient(const Vec3& p) const {
-  double best2 = 1e300;
-  int face = -1, feature = 0;
-  Vec3 point = Vec3::Zero();
-  closest(0, p, best2, face, point, feature);
-  const auto& q = mesh_.faces[std::size_t(face)];
-  Vec3 normal;
-  if (feature == 0) normal = face_normal_[std::size_t(face)];
-  else if (feature <= 3) normal = vertex_normal_[std::size_t(q[std::size_t(feature - 1)])];
-  else normal = edge_normal_[std::size_t(face)][std::size_t(feature - 4)];
-  const Vec3 d = p - point;
-  const double n = d.norm();
-  if (n <= 1e-12 * (nodes_[0].box.hi - nodes_[0].box.lo).norm()) return normal.normalized();
-  return d.dot(normal) < 0 ? Vec3(-d / n) : Vec3(d / n);
+  Vec3 g;
+  signed_distance_within(p, 1e150, &g);
+  return g;
 }
 
 std::string MeshShape::describe() const {

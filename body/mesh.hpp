@@ -65,8 +65,9 @@ class MeshShape final : public Shape {
   MeshShape(TriangleMesh m, std::string name);
   double signed_distance(const Vec3& p) const override;
   // The signed distance where the surface lies within `radius` of p, nullopt where it does not (the
-  // tree's branches beyond the radius are not visited).
-  std::optional<double> signed_distance_within(const Vec3& p, double radius) const;
+  // tree's branches beyond the radius are not visited); with `gradient`, distance_gradient(p) there too
+  // from the same closest point.
+  std::optional<double> signed_distance_within(const Vec3& p, double radius, Vec3* gradient = nullptr) const;
   // The gradient of the signed distance at p (unit): from the closest point towards p, outwards;
   // the closest feature's pseudonormal where p lies on the surface.
   Vec3 distance_gradient(const Vec3& p) const;
@@ -98,6 +99,7 @@ class MeshShape final : public Shape {
   std::vector<Vec3> face_normal_;                   // unit
   std::vector<std::array<Vec3, 3>> edge_normal_;    // per face, edge (v_k, v_k+1): sum of the two face normals
   std::vector<Vec3> vertex_normal_;                 // angle-weighted sum of face normals
+  std::vector<std::array<Vec3, 3>> corner_weight_;  // per face, corner: its angle times the face normal
   std::vector<std::array<int, 4>> edge_slot_;       // per edge use: its two faces, the face using it, the edge's slot there
 };
 

@@ -73,6 +73,8 @@ Swimmer::Swimmer(TriangleMesh reference, double length, std::shared_ptr<Swimming
   }
   if (!(total_mass_ > 0)) throw std::invalid_argument(name_ + ": no mass samples inside the swimmer's surface");
   centroid_ /= total_mass_;
+  sample_stations_ = stations_of(sample_);
+  vertex_stations_ = stations_of(reference_vertices_);
 }
 
 Swimmer::Frame Swimmer::frame_at(double t) {
@@ -88,12 +90,20 @@ Swimmer::Frame Swimmer::frame_at(double t) {
   }
   // Procrustes (Kabsch): R minimises sum m |R (x_m - c_m) - (X0 - c)|^2; H = sum m (x_m - c_m)(X0 - c)^T = U S V^T,
   // R = V diag(1, 1, det(V U^T)) U^T.
+  f.sample_sections.resize(sample_stations_.x.size());
+  f.vertex_sections.resize(vertex_stations_.x.size());
+  const long ns = long(f.sample_sections.size()), nv = long(f.vertex_sections.size()), K = long(sample_.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < ns; ++i) f.sample_sections[std::size_t(i)] = section_at(f, sample_stations_.x[std::size_t(i)]);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nv; ++i) f.vertex_sections[std::size_t(i)] = section_at(f, vertex_stations_.x[std::size_t(i)]);
   std::vector<Vec3> xm(sample_.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < K; ++k)
+    xm[std::size_t(k)] = on_section(f.sample_sections[std::size_t(sample_stations_.of[std::size_t(k)])], sample_[std::size_t(k)]);
+  // The sums run in sample order on one thread: the fit does not depend on the thread count.
   Vec3 cm = Vec3::Zero();
-  for (std::size_t k = 0; k < sample_.size(); ++k) {
-    xm[k] = midline_point(f, sample_[k]);
-    cm += weight_[k] * xm[k];
-  }
+  for (std::size_t k = 0; k < sample_.size(); ++k) cm += weight_[k] * xm[k];
   cm /= total_mass_;
   Mat3 H = Mat3::Zero();
   for (std::size_t k = 0; k < sample_.size(); ++k) H += weight_[k] * (xm[k] - cm) * (sample_[k] - centroid_).transpose();
@@ -105,17 +115,28 @@ Swimmer::Frame Swimmer::frame_at(double t) {
   return f;
 }
 
-Vec3 Swimmer::midline_point(const Frame& f, const Vec3& m) const {
+Swimmer::Section Swimmer::section_at(const Frame& f, double x) const {
   const int N = midline_.segments();
   const double h = length_ / N;
-  const double sc = std::clamp(m.x(), 0.0, length_), xi = m.x() - sc;
+  const double sc = std::clamp(x, 0.0, length_);
   const int i = std::min(int(sc / h), N - 1);
   const Hermite b((sc - i * h) / h);
   const std::size_t i0 = std::size_t(i), i1 = i0 + 1;
   const double th = b.h00 * f.theta[i0] + b.h10 * h * f.kappa[i0] + b.h01 * f.theta[i1] + b.h11 * h * f.kappa[i1];
   const Eigen::Vector2d r = b.h00 * f.r[i0] + b.h10 * h * f.tangent[i0] + b.h01 * f.r[i1] + b.h11 * h * f.tangent[i1];
-  const double c = std::cos(th), s = std::sin(th);
-  return {r.x() + xi * c - m.y() * s, r.y() + xi * s + m.y() * c, m.z()};
+  return {r.x(), r.y(), std::cos(th), std::sin(th), x - sc};
+}
+
+Swimmer::Stations Swimmer::stations_of(const std::vector<Vec3>& points) {
+  Stations st;
+  st.x.reserve(points.size());
+  for (const Vec3& p : points) st.x.push_back(p.x());
+  std::sort(st.x.begin(), st.x.end());
+  st.x.erase(std::unique(st.x.begin(), st.x.end()), st.x.end());
+  st.of.resize(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    st.of[k] = int(std::lower_bound(st.x.begin(), st.x.end(), points[k].x()) - st.x.begin());
+  return st;
 }
 
 // The inverse of place: the section through x_m is the s where (x_m - r(s)) . t(s) = 0, found by
@@ -157,11 +178,18 @@ void Swimmer::set_time(double t) {
   after_ = frame_at(t + delta_);
   now_ = frame_at(t);
   // omega_c = J^-1 sum m (X - c) x dX/dt over the samples.
+  const long K = long(sample_.size());
+  std::vector<Vec3> arm(sample_.size()), velocity(sample_.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < K; ++k) {
+    arm[std::size_t(k)] = place_sample(now_, std::size_t(k)) - centroid_;
+    velocity[std::size_t(k)] = sample_rate(std::size_t(k));
+  }
   Vec3 L = Vec3::Zero();
   Mat3 J = Mat3::Zero();
   for (std::size_t k = 0; k < sample_.size(); ++k) {
-    const Vec3 a = place(now_, sample_[k]) - centroid_;
-    L += weight_[k] * a.cross(rate(sample_[k]));
+    const Vec3& a = arm[k];
+    L += weight_[k] * a.cross(velocity[k]);
     J += weight_[k] * (a.squaredNorm() * Mat3::Identity() - a * a.transpose());
   }
   const Vec3 omega = J.ldlt().solve(L);
@@ -178,13 +206,17 @@ void Swimmer::set_time(double t) {
 
 void Swimmer::build_shape() {
   const Mat3 Qm = Q_.toRotationMatrix();
+  const long nv = long(reference_vertices_.size());
   std::vector<Vec3> Y(reference_vertices_.size());
-  for (std::size_t v = 0; v < Y.size(); ++v) Y[v] = Qm.transpose() * (place(now_, reference_vertices_[v]) - centroid_) + centroid_;
+#pragma omp parallel for schedule(static)
+  for (long v = 0; v < nv; ++v) Y[std::size_t(v)] = Qm.transpose() * (place_vertex(now_, std::size_t(v)) - centroid_) + centroid_;
   shape_.set_vertices(Y);
   // dJ_Y/dt = Q^T (dJ_X/dt - W J_X + J_X W) Q, W = [omega_c]x, from Y = Q^T (X - c) + c, dQ/dt = W Q.
-  for (std::size_t v = 0; v < Y.size(); ++v) scratch_.vertices[v] = place(after_, reference_vertices_[v]);
+#pragma omp parallel for schedule(static)
+  for (long v = 0; v < nv; ++v) scratch_.vertices[std::size_t(v)] = place_vertex(after_, std::size_t(v));
   const Mat3 Jp = mesh_mass_properties(scratch_).inertia;
-  for (std::size_t v = 0; v < Y.size(); ++v) scratch_.vertices[v] = place(before_, reference_vertices_[v]);
+#pragma omp parallel for schedule(static)
+  for (long v = 0; v < nv; ++v) scratch_.vertices[std::size_t(v)] = place_vertex(before_, std::size_t(v));
   const Mat3 Jm = mesh_mass_properties(scratch_).inertia;
   const Mat3 JX = Qm * shape_.mass_properties().inertia * Qm.transpose(), W = cross_matrix(omega_);
   inertia_rate_ = Qm.transpose() * ((Jp - Jm) / (2 * delta_) - W * JX + JX * W) * Qm;

@@ -56,6 +56,9 @@ class Swimmer final : public Kinematics {
   std::optional<double> signed_distance_within(const Vec3& s, double radius) const override {
     return shape_.signed_distance_within(s, radius);
   }
+  std::optional<double> distance_and_normal_within(const Vec3& s, double radius, Vec3& normal) const override {
+    return shape_.signed_distance_within(s, radius, &normal);
+  }
   Vec3 deformation_velocity(const Vec3& s) const override;
   MassProperties mass_properties() const override { return shape_.mass_properties(); }
   Mat3 inertia_rate() const override { return inertia_rate_; }
@@ -80,16 +83,41 @@ class Swimmer final : public Kinematics {
   Vec3 position_of(const Vec3& material) const;
 
  private:
-  // The midline and the Procrustes fit at one time.
+  // A section of the midline at one time: its point r, the direction (c, s) of its tangent, and xi,
+  // the material's distance beyond the midline's end (0 between the ends).
+  struct Section {
+    double rx = 0, ry = 0, c = 1, s = 0, xi = 0;
+  };
+  // Points grouped by their station (the material x): a generated surface's rings and the samples'
+  // lattice planes share one, so the midline is evaluated once per station, not once per point.
+  struct Stations {
+    std::vector<double> x;  // distinct stations
+    std::vector<int> of;    // per point, its station's index in x
+  };
+  static Stations stations_of(const std::vector<Vec3>& points);
+  // The midline and the Procrustes fit at one time, with the sections at the samples' and the
+  // vertices' stations.
   struct Frame {
     std::vector<double> theta, kappa;
     std::vector<Eigen::Vector2d> r, tangent;
+    std::vector<Section> sample_sections, vertex_sections;
     Mat3 R = Mat3::Identity();
     Vec3 cm = Vec3::Zero();
   };
   Frame frame_at(double t);
-  Vec3 midline_point(const Frame& f, const Vec3& material) const;  // x_m
+  Section section_at(const Frame& f, double x) const;
+  static Vec3 on_section(const Section& q, const Vec3& m) {
+    return {q.rx + q.xi * q.c - m.y() * q.s, q.ry + q.xi * q.s + m.y() * q.c, m.z()};
+  }
+  Vec3 midline_point(const Frame& f, const Vec3& material) const { return on_section(section_at(f, material.x()), material); }  // x_m
   Vec3 place(const Frame& f, const Vec3& material) const { return f.R * (midline_point(f, material) - f.cm) + centroid_; }
+  Vec3 place_sample(const Frame& f, std::size_t k) const {
+    return f.R * (on_section(f.sample_sections[std::size_t(sample_stations_.of[k])], sample_[k]) - f.cm) + centroid_;
+  }
+  Vec3 place_vertex(const Frame& f, std::size_t v) const {
+    return f.R * (on_section(f.vertex_sections[std::size_t(vertex_stations_.of[v])], reference_vertices_[v]) - f.cm) + centroid_;
+  }
+  Vec3 sample_rate(std::size_t k) const { return (place_sample(after_, k) - place_sample(before_, k)) / (2 * delta_); }
   Vec3 material_of(const Frame& f, const Vec3& X) const;  // inverse of place
   Vec3 rate(const Vec3& material) const;                   // dX/dt
   void build_shape();                                      // vertices, inertia rate and diagnostics at t_ with Q_
@@ -103,6 +131,7 @@ class Swimmer final : public Kinematics {
   TriangleMesh scratch_;  // the reference faces with the vertices at t +- delta, for dJ/dt
   std::vector<Vec3> sample_;      // reference positions
   std::vector<double> weight_;    // volumes
+  Stations sample_stations_, vertex_stations_;
   double total_mass_ = 0;
   Vec3 centroid_ = Vec3::Zero();  // c
   Frame now_, before_, after_;    // at t, t - delta, t + delta

@@ -68,6 +68,7 @@ body::CouplingOptions coupling_options(const CaseSpec& c, const Units& u) {
   body::CouplingOptions o;
   o.free_slip = b.wall == "free_slip";
   o.virtual_mass = b.virtual_mass;
+  o.forced_outside = b.forced_outside;
   o.sets_pressure = !c.two_phase || c.two_phase->one_fluid;  // lbm/solid.hpp: one-fluid cases only
   for (int a = 0; a < 3; ++a) o.gravity_lattice[std::size_t(a)] = u.acceleration_to_lattice(c.acceleration[a]);
   // A body whose centre lies on a free-slip face is one half of a symmetric body (coupling.hpp).

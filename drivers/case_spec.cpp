@@ -140,7 +140,16 @@ void read_body_shape(Section& s, const CaseSpec& c, BodySpec& b) {
   } else if (b.shape_name == "dolphin" || b.shape_name == "eel") {
     // Generated in the swimmer's frame (swimmer_case.hpp): the head at the origin, along +x.
     b.swimmer_length = s.required_number("length", 0, kHuge, true, "m");
-    b.shape = std::make_shared<body::MeshShape>(generated_swimmer_shape(b.shape_name, b.swimmer_length), b.shape_name);
+    // The dolphin's surface grid: rings at most a third of a cell apart (3 L / dx, rounded up to ten),
+    // between 100 (where it meets its shape targets, leap mesh dolphin) and the paper's 200.
+    const long grid = std::clamp(long(std::ceil(0.3 * b.swimmer_length / c.dx - 1e-9)) * 10, 100L, 200L);
+    long stations = grid, around = grid;
+    if (b.shape_name == "dolphin") {
+      stations = s.integer("surface_stations", 16, 10000).value_or(grid);
+      around = s.integer("surface_around", 16, 10000).value_or(grid);
+    }
+    b.shape = std::make_shared<body::MeshShape>(generated_swimmer_shape(b.shape_name, b.swimmer_length, int(stations), int(around)),
+                                                b.shape_name);
   } else {
     auto f = s.string("file");
     if (!f) s.fail("file", "missing required key for a mesh (a path relative to the case directory)");
@@ -188,6 +197,7 @@ void read_body_motion(Section& s, BodySpec& b) {
   b.contact_angle = s.number("contact_angle", 90.0, 5.0, 175.0, false, "degrees");
   b.wall = s.choice("wall", {"no_slip", "free_slip"}, "no_slip");
   b.virtual_mass = s.number("virtual_mass", 0.0, 0.0, 100.0);
+  b.forced_outside = s.number("forced_outside", s.has("swimming") ? 0.5 : 0.0, 0.0, 0.9, false, "cells");
   const std::vector<std::string> dofs{"free", "fixed", "prescribed"};
   for (const char* key : {"translation", "rotation"}) {
     if (!s.has(key)) continue;
@@ -245,7 +255,7 @@ void read_body_kinematics(Section& s, const CaseSpec& c, BodySpec& b) {
   Section w = s.table("swimming");
   const auto* mesh = dynamic_cast<const body::MeshShape*>(b.shape.get());
   if (!mesh) s.fail("swimming", "a swimmer's shape is a mesh, dolphin or eel");
-  b.kinematics = read_swimming(w, c.file.string(), b, mesh->mesh(), b.swimmer_length, b.shape);
+  b.kinematics = read_swimming(w, c.file.string(), b, mesh->mesh(), b.swimmer_length, c.dx, b.shape);
 }
 
 BodySpec read_body(Section& s, const CaseSpec& c) {

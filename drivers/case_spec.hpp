@@ -91,6 +91,9 @@ struct BodySpec {
   // the surface pressure), for flows whose boundary layer is thinner than a cell.
   std::string wall = "no_slip";
   double virtual_mass = 0;  // body/coupling.hpp CouplingOptions::virtual_mass, in units of the body's mass
+  // body/coupling.hpp CouplingOptions::forced_outside, cells: by default 0.5 for a swimmer (its fins
+  // and tail are thinner than a cell), 0 for a rigid body.
+  double forced_outside = 0;
   std::array<std::string, 3> translation{"free", "free", "free"}, rotation{"free", "free", "free"};
   std::vector<BodyEventSpec> events;
 };

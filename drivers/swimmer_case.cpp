@@ -1,5 +1,6 @@
 #include "swimmer_case.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -69,7 +70,7 @@ std::shared_ptr<body::SwimmingLaw> read_wave_schedule(Section& w, const std::str
 
 }  // namespace
 
-body::TriangleMesh generated_swimmer_shape(const std::string& shape, double length) {
+body::TriangleMesh generated_swimmer_shape(const std::string& shape, double length, int stations, int around) {
   if (shape == "eel") {
     body::TriangleMesh m = body::make_eel(length);
     body::require_closed(m, "eel");
@@ -77,11 +78,13 @@ body::TriangleMesh generated_swimmer_shape(const std::string& shape, double leng
   }
   body::DolphinOptions o;
   o.length = length;
+  o.stations = stations;
+  o.around = around;
   return body::make_dolphin(o).mesh;
 }
 
 std::shared_ptr<body::Kinematics> read_swimming(Section& w, const std::string& file, const BodySpec& b, body::TriangleMesh mesh, double generated_length,
-                                                std::shared_ptr<const body::Shape>& shape) {
+                                                double dx, std::shared_ptr<const body::Shape>& shape) {
   double length = generated_length;
   std::string name = b.shape_name;
   if (b.shape_name == "mesh") {
@@ -117,7 +120,10 @@ std::shared_ptr<body::Kinematics> read_swimming(Section& w, const std::string& f
   }
   body::SwimmerOptions o;
   o.segments = int(w.integer("segments", 8, 100000).value_or(o.segments));
-  o.samples = int(w.integer("samples", 100, 10000000).value_or(o.samples));
+  // By default 8 samples per fluid cell of the body (a lattice half a cell apart), 2,000 to 20,000.
+  const double cells = body::mesh_mass_properties(mesh).volume / (dx * dx * dx);
+  const int by_grid = int(std::clamp(std::lround(8 * cells), 2000L, 20000L));
+  o.samples = int(w.integer("samples", 100, 10000000).value_or(by_grid));
   w.check_unused();
   try {
     return std::make_shared<body::Swimmer>(std::move(mesh), length, law, name, o);

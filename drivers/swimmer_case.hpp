@@ -12,12 +12,14 @@
 
 namespace leap::drivers {
 
-// The generated shapes of [body] shape = "dolphin" / "eel" at [body] length (m).
-body::TriangleMesh generated_swimmer_shape(const std::string& shape, double length);
+// The generated shapes of [body] shape = "dolphin" / "eel" at [body] length (m); the dolphin with
+// `stations` rings of `around` vertices (the eel's grid is fixed).
+body::TriangleMesh generated_swimmer_shape(const std::string& shape, double length, int stations = 200, int around = 200);
 
 // [body.swimming] of a body whose reference mesh is `mesh` (file coordinates for shape = "mesh"):
-// the Swimmer kinematics. For a mesh file, b.shape becomes the mesh in the swimmer's frame.
+// the Swimmer kinematics on a grid of spacing dx (m). For a mesh file, b.shape becomes the mesh in
+// the swimmer's frame.
 std::shared_ptr<body::Kinematics> read_swimming(Section& swimming, const std::string& file, const BodySpec& b, body::TriangleMesh mesh,
-                                                double generated_length, std::shared_ptr<const body::Shape>& shape);
+                                                double generated_length, double dx, std::shared_ptr<const body::Shape>& shape);
 
 }  // namespace leap::drivers

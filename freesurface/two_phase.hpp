@@ -383,11 +383,21 @@ class TwoPhase {
       les.off[2 * a + 1] = block_.offset(e);
     }
     if (solid_) {
+      // The forcing kernel on the planes that hold the map's cells, the kernel without it elsewhere
+      // (B = 0 there: the same numbers without the reads of the targets and the writes of the force).
+      int z_lo = 0, z_hi = -1;
+      if (!solid_->cells.empty()) {
+        z_lo = int(block_.coordinates(solid_->cells.front())[2]);
+        z_hi = int(block_.coordinates(solid_->cells.back())[2]);
+      }
       const auto run = [&]<class I, class S>(const I& ifc, const S& df) {
         const lbm::VelocityBasedCollision<Dg, T, I, lbm::EddyViscosity<M>, S> op{
             ifc, les, df, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
             wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
-        lbm::collide_stream<Dg, T>(g_, links_, op);
+        const lbm::VelocityBasedCollision<Dg, T, I, lbm::EddyViscosity<M>> away{
+            ifc, les, {}, u_.data(), u_next_.data(), block_.padded_cells(), p.gravity, p.force_density, p.omega_bulk,
+            wall_cells_.data(), wall_cells_.size(), p.wall_tau_floor / 3.0};
+        lbm::collide_stream<Dg, T>(g_, links_, op, away, z_lo, z_hi);
       };
       const std::size_t N = block_.padded_cells();
       update_density_phase();

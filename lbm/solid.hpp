@@ -53,7 +53,7 @@ struct SolidSurfaceCell {
   std::array<double, 8> weight;
   double distance;   // L, cells
   double cos_theta;  // contact angle through the water
-  double depth;      // -psi > 0, cells below the surface
+  double depth;      // -psi, cells below the surface (negative for a forced cell outside it, body/coupling.hpp)
   std::array<double, 3> wall_velocity;  // the body's velocity at the surface point below the probe, lattice
   std::array<double, 3> normal;         // the body's outward unit normal there
 };

@@ -46,8 +46,13 @@ inline void prepare_incoming(Populations<D, T>& p, const BoundaryLinks& links) {
   if (p.odd_next()) apply_links(p.data(), links.pre_odd);
 }
 
-template <class D, class T, class Collision>
-void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Collision& collide) {
+// collide_stream below with `outside` instead of `collide` on the planes z < z_lo and z > z_hi
+// (interior coordinates): for a collision whose extra work gives the same numbers as a cheaper one's
+// away from a region (a body's direct forcing, B = 0 outside the planes its map touches, and the
+// kernel without it).
+template <class D, class T, class Collision, class Outside>
+void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Collision& collide, const Outside& outside, int z_lo,
+                    int z_hi) {
   const Block& b = pop.block();
   const std::size_t N = pop.stride();
   T* const a = pop.data();
@@ -84,16 +89,15 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
   {
     // Thread-local copies indexed by constants only, so they live in registers.
     const std::array<T*, D::Q> r = rd, w = wr;
-    const Collision op = collide;
-#pragma omp for schedule(static)
-    for (int u = 0; u < units; ++u) {
-      const int z = u / runs_per_plane, y0 = (u % runs_per_plane) * kRowsPerRun, y1 = std::min(ny, y0 + kRowsPerRun);
-      const std::ptrdiff_t first = std::ptrdiff_t(b.index(0, y0, z)), last = std::ptrdiff_t(b.index(nx - 1, y1 - 1, z)) + 1;
-      if constexpr (requires { Collision::kPrepared; }) {
+    const Collision op_in = collide;
+    const Outside op_out = outside;
+    const auto sweep = [&](const auto& op, std::ptrdiff_t first, std::ptrdiff_t last) __attribute__((always_inline)) {
+      using Op = std::decay_t<decltype(op)>;
+      if constexpr (requires { Op::kPrepared; }) {
         // Two loops per chunk: the population-independent per-cell data into an L1-resident
         // buffer (Collision::prepare), then the collision reading it back. Cell x0 + i has its
         // entry k at buf[k * kChunk + i].
-        constexpr std::size_t M = std::size_t(Collision::kPrepared);
+        constexpr std::size_t M = std::size_t(Op::kPrepared);
         alignas(64) double buf[M * kChunk];
         // Float storage: the populations pass through a double staging buffer (one conversion
         // loop per direction each way), so that the collision loop holds doubles only. With float
@@ -149,10 +153,22 @@ void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Co
           static_for<D::Q>([&](auto I) __attribute__((always_inline)) { w[I][x] = f[I]; });
         }
       }
+    };
+#pragma omp for schedule(static)
+    for (int u = 0; u < units; ++u) {
+      const int z = u / runs_per_plane, y0 = (u % runs_per_plane) * kRowsPerRun, y1 = std::min(ny, y0 + kRowsPerRun);
+      const std::ptrdiff_t first = std::ptrdiff_t(b.index(0, y0, z)), last = std::ptrdiff_t(b.index(nx - 1, y1 - 1, z)) + 1;
+      if (z >= z_lo && z <= z_hi) sweep(op_in, first, last);
+      else sweep(op_out, first, last);
     }
   }
   if (odd) apply_links(a, links.post_odd);
   pop.flip();
+}
+
+template <class D, class T, class Collision>
+void collide_stream(Populations<D, T>& pop, const BoundaryLinks& links, const Collision& collide) {
+  collide_stream<D, T>(pop, links, collide, collide, 0, -1);
 }
 
 }  // namespace leap::lbm

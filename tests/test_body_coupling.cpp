@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <fmt/format.h>
+
 #include "case_files.hpp"
 #include "drivers/case_spec.hpp"
 #include "drivers/model.hpp"
@@ -280,6 +282,41 @@ end_time = 1.0
   EXPECT_NEAR(v.units.velocity_to_si(f.ux[centre]), 0.0, 1e-12);
 }
 
+namespace {
+
+// A column of water in lattice-like units (dx = 1 mm, dt = 0.05 s, nu = 1e-6 m^2/s: tau = 0.65)
+// driven along x by `acceleration` (m/s^2), periodic in x, with the y and z faces `y_faces` and `z_faces` and the
+// [body] table `body`.
+std::string driven_column(const std::string& cells, double end_time, double acceleration, const std::string& y_faces,
+                          const std::string& z_faces, const std::string& body) {
+  return fmt::format(R"([case]
+name = "column"
+[domain]
+cells = {}
+dx = 0.001
+[fluid]
+density = 1000.0
+kinematic_viscosity = 1e-6
+[time]
+peak_speed = 0.001
+dt = 0.05
+end_time = {}
+[lattice]
+velocity_set = "D3Q27"
+[forcing]
+acceleration = [{}, 0.0, 0.0]
+[boundary]
+x_min = "periodic"
+x_max = "periodic"
+{}
+{}
+[body]
+{})",
+                     cells, end_time, acceleration, y_faces, z_faces, body);
+}
+
+}  // namespace
+
 // Ghost cells put a plane wall where the body's surface is: force-driven flow between a fixed box
 // body (its face at y = h, a fraction of a cell between centres) and a free-slip plane at y = H
 // has u_max = g (H - h)^2 / (2 nu) (plane Poiseuille, half channel). The wall position recovered
@@ -288,37 +325,15 @@ end_time = 1.0
 // a cell; at smaller tau the offset grows, docs/bodies.md).
 TEST(BodyCoupling, GhostCellsPutAPlaneWallAtTheSurface) {
   for (const double h_cells : {6.15, 6.4, 6.75, 6.9}) {
-    const std::string text = R"([case]
-name = "b"
-[domain]
-cells = [4, 24, 4]
-dx = 0.001
-[fluid]
-density = 1000.0
-kinematic_viscosity = 1e-6
-[time]
-peak_speed = 0.001
-dt = 0.05
-end_time = 1200.0
-[lattice]
-velocity_set = "D3Q27"
-[forcing]
-acceleration = [4e-6, 0.0, 0.0]
-[boundary]
-x_min = "periodic"
-x_max = "periodic"
-y_min = "no_slip"
-y_max = "free_slip"
-z_min = "periodic"
-z_max = "periodic"
-[body]
-shape = "box"
+    const std::string text = driven_column("[4, 24, 4]", 1200.0, 4e-6, "y_min = \"no_slip\"\ny_max = \"free_slip\"",
+                                           "z_min = \"periodic\"\nz_max = \"periodic\"",
+                                           R"(shape = "box"
 size = [1.0, )" + std::to_string(2e-3 * h_cells) + R"(, 1.0]
 density = 1000.0
 position = [0.002, 0.0, 0.002]
 translation = ["fixed", "fixed", "fixed"]
 rotation = ["fixed", "fixed", "fixed"]
-)";
+)");
     const CaseSpec c = read_case(write_case("ghost_wall", text));
     const Conversion v = derive_conversion(c);
     auto model = make_model(c, v);
@@ -335,6 +350,41 @@ rotation = ["fixed", "fixed", "fixed"]
     const double q = y * (2 * H - y) - 2 * nu * umax / g;
     const double h_eff = H - std::sqrt(H * H - q);
     EXPECT_NEAR(h_eff / 1e-3, h_cells, 0.15) << "wall at " << h_cells << " cells";
+  }
+}
+
+// A fixed plate 0.3 cells thick across a periodic column driven along x (free-slip sides, so
+// nothing else holds the fluid back), between two planes of cell centres (x = 8.1 to 8.4 cells,
+// centres at 7.5 and 8.5). With forced_outside = 0 no cell is forced and the fluid accelerates
+// freely through it, u = g t; with the default of a swimmer, 0.5, the cell 0.1 cells outside it is
+// forced to the wall profile and the plate holds the column back: below 1% of g t after 2,000 steps
+// (measured while writing this test: the column's mean velocity is 0.37% of g t).
+TEST(BodyCoupling, ForcedOutsideMakesAPlateThinnerThanACellStopTheFlow) {
+  for (const double outside : {0.0, 0.5}) {
+    const std::string text = driven_column("[16, 4, 4]", 100.0, 1e-7, "y_min = \"free_slip\"\ny_max = \"free_slip\"",
+                                           "z_min = \"free_slip\"\nz_max = \"free_slip\"",
+                                           R"(shape = "box"
+size = [0.0003, 0.006, 0.006]
+density = 1000.0
+position = [0.00825, 0.002, 0.002]
+translation = ["fixed", "fixed", "fixed"]
+rotation = ["fixed", "fixed", "fixed"]
+forced_outside = )" + std::to_string(outside) + "\n");
+    const CaseSpec c = read_case(write_case("thin_plate", text));
+    const Conversion v = derive_conversion(c);
+    auto model = make_model(c, v);
+    const int steps = 2000;
+    for (int n = 0; n < steps; ++n) model->step();
+    leap::lbm::FlowField f;
+    model->fields(f);
+    double mean = 0;
+    for (int z = 0; z < 4; ++z)
+      for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 16; ++x) mean += v.units.velocity_to_si(f.ux[f.index(x, y, z)]) / (16 * 4 * 4);
+    const double free = 1e-7 * steps * 0.05;
+    std::printf("forced_outside %.1f: mean u %.4e m/s, g t %.4e m/s\n", outside, mean, free);
+    if (outside == 0) EXPECT_NEAR(mean / free, 1.0, 0.01);
+    else EXPECT_LT(std::abs(mean) / free, 0.01);
   }
 }
 

@@ -88,34 +88,78 @@ TEST(Coupling, GhostTargetIsTheLinearProfileThroughWallAndProbe) {
 
 // The map visits bricks of cells and fills those wholly inside or outside without a distance query
 // per cell: the forcing weight, the volume fraction and the target velocity must be those of the
-// definitions (lbm/solid.hpp: B = 1 where psi < 0, V = 1/2 - psi clamped, u_s the rigid motion) in
-// every cell, here for a rotating, tilted ellipsoid.
+// definitions (lbm/solid.hpp: B = 1 where psi < b, b = forced_outside (0 or 0.5 cells), V = 1/2 - psi
+// clamped, u_s the rigid motion) in every cell, here for a rotating, tilted ellipsoid.
 TEST(Coupling, BrickMapEqualsTheCellByCellDefinition) {
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
   BodyAtRest s(std::make_shared<lb::Ellipsoid>(Vec3(11.0, 6.5, 4.2)), Vec3(19.3, 20.1, 20.7), q, Vec3(0.001, -0.002, 0.003));
   s.body->update();
-  leap::lbm::SolidField f;
-  lb::map_body(*s.body, s.grid, f);
-  const std::size_t N = s.grid.block.padded_cells();
-  long covered = 0, surface = 0;
-  for (int z = 0; z < 40; ++z)
-    for (int y = 0; y < 40; ++y)
-      for (int x = 0; x < 40; ++x) {
-        const Vec3 c = s.grid.cell_centre(x, y, z);
-        const double psi = s.body->signed_distance(c);
-        const std::size_t k = s.grid.block.index(x, y, z);
-        ASSERT_EQ(f.volume[k], lb::solid_fraction(psi, 1.0)) << x << " " << y << " " << z;
-        ASSERT_EQ(f.fraction[k], psi < 0 ? 1.0 : 0.0) << x << " " << y << " " << z;
-        if (psi < 0) {
-          const Vec3 u = s.body->velocity_at(c);
-          for (int a = 0; a < 3; ++a) ASSERT_EQ(f.velocity[a * N + k], u[a]);
+  for (const double outside : {0.0, 0.5}) {
+    leap::lbm::SolidField f;
+    lb::map_body(*s.body, s.grid, f, outside);
+    const std::size_t N = s.grid.block.padded_cells();
+    long covered = 0, surface = 0;
+    for (int z = 0; z < 40; ++z)
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) {
+          const Vec3 c = s.grid.cell_centre(x, y, z);
+          const double psi = s.body->signed_distance(c);
+          const std::size_t k = s.grid.block.index(x, y, z);
+          ASSERT_EQ(f.volume[k], lb::solid_fraction(psi, 1.0)) << x << " " << y << " " << z;
+          ASSERT_EQ(f.fraction[k], psi < outside ? 1.0 : 0.0) << x << " " << y << " " << z << " " << outside;
+          if (psi < 0) {
+            const Vec3 u = s.body->velocity_at(c);
+            for (int a = 0; a < 3; ++a) ASSERT_EQ(f.velocity[a * N + k], u[a]);
+          }
+          covered += f.volume[k] > 0;
+          surface += psi < outside && psi > -2;
         }
-        covered += f.volume[k] > 0;
-        surface += psi < 0 && psi > -2;
-      }
-  EXPECT_EQ(long(f.cells.size()), covered);
-  EXPECT_EQ(long(f.surface.size()), surface);
-  for (std::size_t i = 1; i < f.surface.size(); ++i) EXPECT_LT(f.surface[i - 1].cell, f.surface[i].cell);
+    EXPECT_EQ(long(f.cells.size()), covered);
+    EXPECT_EQ(long(f.surface.size()), surface);
+    for (std::size_t i = 1; i < f.surface.size(); ++i) EXPECT_LT(f.surface[i - 1].cell, f.surface[i].cell);
+  }
+}
+
+// A plate 0.3 cells thick between two planes of cell centres (z = 20.1 to 20.4; centres at 19.5 and
+// 20.5) holds no cell centre: with forced_outside = 0 nothing is forced and the fluid's populations
+// stream through it. With 0.5 every column across it has a forced cell, the one 0.1 cells above it,
+// whose target lies on the linear profile between the wall velocity and the probe 2 cells from the
+// wall: exact for a linear profile, here the fluid at rest against a plate turning about its normal
+// (the cell 0.1 cells out takes 0.95 of the wall's velocity).
+TEST(Coupling, ForcedOutsideGivesAPlateThinnerThanACellAForcedCellAcrossIt) {
+  BodyAtRest s(std::make_shared<lb::Box>(Vec3(10.0, 10.0, 0.15)), Vec3(20.0, 20.0, 20.25), Eigen::Quaterniond::Identity(),
+               Vec3(0, 0, 0.001));
+  s.body->update();
+  leap::lbm::SolidField none, band;
+  lb::map_body(*s.body, s.grid, none, 0.0);
+  lb::map_body(*s.body, s.grid, band, 0.5);
+  long forced_none = 0;
+  for (double b : none.fraction) forced_none += b > 0;
+  EXPECT_EQ(forced_none, 0);
+  for (int y = 12; y < 28; ++y)
+    for (int x = 12; x < 28; ++x) {
+      int column = 0;
+      for (int z = 0; z < 40; ++z) column += band.fraction[s.grid.block.index(x, y, z)] > 0;
+      ASSERT_EQ(column, 1) << x << " " << y;
+      ASSERT_GT(band.fraction[s.grid.block.index(x, y, 20)], 0) << x << " " << y;
+    }
+  const KnownFluid still(s.grid.block, 1.0, 0.0, Vec3::Zero(), Vec3::Zero());
+  const std::size_t N = s.grid.block.padded_cells();
+  int checked = 0;
+  for (const auto& c : band.surface) {
+    const auto [x, y, z] = s.grid.block.coordinates(c.cell);
+    if (x < 12 || x >= 28 || y < 12 || y >= 28) continue;
+    ASSERT_NEAR(c.depth, -0.1, 1e-12);
+    const Vec3 wall = s.body->velocity_at(s.grid.cell_centre(int(x), int(y), int(z)) - Vec3(0, 0, 0.1));
+    ASSERT_GT(wall.norm(), 1e-4);
+    const auto ug = lb::ghost_target(c, lb::probe_velocity(c, still.velocity(), N), false);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_NEAR(c.wall_velocity[std::size_t(a)], wall[a], 1e-15);
+      EXPECT_NEAR(ug[std::size_t(a)], (1 - 0.1 / 2) * wall[a], 1e-15);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 16 * 16);
 }
 
 // A sphere of radius 8 cells at rest in a fluid at rest, with no forcing: the load of a no-slip body is

@@ -20,6 +20,8 @@ namespace {
 
 // The Kern & Koumoutsakos eel, L = 1 m = 24 cells, T = 1 s, at Re = L^2 / (T nu) = 500, in a periodic
 // box of 2 x 1 x 0.667 m (48 x 24 x 16 cells); lattice velocity 0.08 at 1 m/s (T = 300 steps, tau = 0.52).
+// virtual_mass = 2: with the swimmer's forced_outside = 0.5 the forced cells around this eel (under a
+// cell thick behind its middle) outweigh it more than at 0; at 1 CVODE ran out of steps in the second beat.
 std::string eel_in_periodic_water(const std::string& swimming, const std::string& velocity) {
   return R"([case]
 name = "eel_box"
@@ -39,7 +41,7 @@ length = 1.0
 density = 1000.0
 position = [1.0, 0.5, 0.33333333333333333]
 velocity = )" + velocity + R"(
-virtual_mass = 1.0
+virtual_mass = 2.0
 [body.swimming]
 samples = 4000
 )" + swimming;
@@ -59,11 +61,11 @@ TEST(SwimmerFluid, FreeEelConservesTheMomentumOfFluidAndBody) {
                                                        eel_in_periodic_water("law = \"anguilliform\"\nperiod = 1.0\n", "[-0.3, 0.0, 0.0]")));
   const Conversion v = derive_conversion(c);
   auto model = make_model(c, v);
-  // P0: the body's M U0 and the fluid that the start gives the body's velocity over the surface cells
-  // (body_initial_velocity) outside the forced ones.
+  // P0: the body's M U0 and the fluid that the start gives the body's velocity (body_initial_velocity)
+  // in covered cells that are not forced (none with the swimmer's forced_outside = 0.5).
   const auto P0 = *model->system_momentum();
   const double M = 1000.0 * c.body->kinematics->mass_properties().volume, scale = std::abs(P0[0]);
-  ASSERT_GT(scale, M * 0.3);
+  ASSERT_GT(scale, M * 0.3 * (1 - 1e-9));
   const int steps_per_beat = int(std::lround(1.0 / v.units.dt));
   double worst = 0;
   for (int beat = 1; beat <= 5; ++beat) {

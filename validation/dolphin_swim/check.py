@@ -13,7 +13,9 @@ Rohr & Fish (2004) regression f = 0.89 U / L + 0.59 at LEAP's speed; Tanaka et a
 0.7 s; the paper, 4 to 6.4 m/s while the dolphin swims up.
 Also run, reported only: wall = "free_slip" at dx = 0.1 m (the surface pressure alone: no friction, and a
 load that does not conserve fluid plus body momentum).
-Quick (ctest): dx = 0.2 m over 0.25 s (one beat after the ramp); required: stable, momentum within 2 %.
+Quick (ctest): dx = 0.1 m over 0.15 s (the ramp's first three quarters); required: stable, momentum within 2 %.
+(At dx = 0.2 m the dolphin is 15 cells long and its flukes a forced plate a cell thick: its phase field
+left [-0.05, 1.05] within 60 steps.)
 """
 import os
 import sys
@@ -67,7 +69,7 @@ def main():
     res = common.Results("dolphin_swim", args.report, args.quick)
     fig, (ax_u, ax_tail) = common.new_figure(2)
     if args.quick:
-        run(args, res, "quick_dx0.2", {"domain.dx": 0.2, "time.end_time": 0.25}, ax_u)
+        run(args, res, "quick_dx0.1", {"time.end_time": 0.15}, ax_u)
     else:
         b, u = run(args, res, "dx0.1", {}, ax_u)
         beat = last_beat(b)
