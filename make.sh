@@ -2,7 +2,7 @@
 # LEAP build front end. Every command first installs missing Debian packages,
 # configures into build/ (Release) and builds, then acts:
 #   ./make.sh build
-#   ./make.sh run [CASE_DIR] [leap run options]   (default case: validation/lid_driven_cavity)
+#   ./make.sh run [CASE_DIR] [leap run options]   (default: the dolphin jump's demo, validation/dolphin_jump)
 #   ./make.sh test                                 (ctest: unit tests + quick validations; then, with
 #                                                   warnings as errors, the native build and the unit
 #                                                   tests under AddressSanitizer/UBSan)
@@ -48,9 +48,16 @@ case "$cmd" in
   build) build ;;
   run)
     build
-    case_dir="validation/lid_driven_cavity"
-    if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then case_dir="$1"; shift; fi
-    exec build/leap run "$case_dir" "$@" ;;
+    if [ $# -gt 0 ] && [ "${1#-}" = "$1" ]; then
+      case_dir="$1"
+      shift
+      exec build/leap run "$case_dir" "$@"
+    fi
+    # The mission case's demo (dx = 0.1 m): the run, then its plots, the comparison with the paper's
+    # numbers and the rendered snapshots (validation/dolphin_jump/report.py).
+    out="validation/dolphin_jump/output"
+    build/leap run validation/dolphin_jump --preset demo -o "$out" "$@"
+    exec /usr/bin/python3 validation/dolphin_jump/report.py "$out" --leap build/leap ;;
   test)
     build
     # One test at a time: each runs OpenMP on every core; two at once on 2 cores took the suite from
@@ -64,7 +71,10 @@ case "$cmd" in
     cmake --build build-native-check -j "${LEAP_JOBS:-$(nproc)}" --target leap
     echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, warnings as errors)"
     # shellcheck disable=SC2086
-    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
+    # Only the two model instances the unit tests run (drivers/CMakeLists.txt); with all five this
+    # build took 31 of the CI's 50 minutes.
+    cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON \
+      "-DLEAP_TWO_PHASE_INSTANCES=D3Q15:D3Q19:double;D3Q15:D3Q27:double" ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-asan -j "${LEAP_JOBS:-$(nproc)}" --target leap_tests
     # Without the free eel's 1,500 fluid steps: 321 s under the sanitizers (measured), and the same
     # swimmer coupling runs there in SwimmerFluid.BentStillBodyStaysAtRest; the eel's momentum is

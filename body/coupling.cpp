@@ -256,10 +256,10 @@ void Coupling::ghost_targets(FluidAccess& fluid) {
   for (const lbm::SolidSurfaceCell& s : field_.surface) {
     const std::array<double, 3> ug = ghost_target(s, probe_velocity(s, u, N), options_.free_slip);
     for (int a = 0; a < 3; ++a) field_.velocity[a * N + s.cell] = ug[std::size_t(a)];
-    if (!pin) continue;
+    if (!pin || options_.harmonic_pressure) continue;
     const ProbePressure pp = probe_pressure(s, fluid, grid_.block, options_.gravity_lattice);
     const double P = pp.P - s.distance * pp.gn * inv_cs2 * pp.rho;  // the hydrostatic gradient of the fluid at the probe
-    field_.pressure[s.cell] = P / fluid.density(s.cell);
+    field_.pressure[s.cell] = P;  // the fluid divides by its density (lbm/solid.hpp)
     field_.pressure_weight[s.cell] = 1;
     const Vec3 r = lattice_arm(s.cell);
     const Eigen::Vector4d e(1.0, r[0], r[1], r[2]);
@@ -267,13 +267,36 @@ void Coupling::ghost_targets(FluidAccess& fluid) {
     rhs += P * e;
   }
   if (!pin || field_.surface.empty()) return;
+  if (options_.harmonic_pressure) {
+    harmonic_inside_pressure(fluid);
+    return;
+  }
   const Eigen::Vector4d c = A.ldlt().solve(rhs);
   for (std::size_t n : field_.cells) {
     if (field_.fraction[n] == 0 || field_.pressure_weight[n] != 0) continue;
     const Vec3 r = lattice_arm(n);
-    field_.pressure[n] = (c[0] + c[1] * r[0] + c[2] * r[1] + c[3] * r[2]) / fluid.density(n);
+    field_.pressure[n] = c[0] + c[1] * r[0] + c[2] * r[1] + c[3] * r[2];
     field_.pressure_weight[n] = 1;
   }
+}
+
+// Two-phase cases: every forced cell's P is the harmonic extension of the fluid's P = p* rho around
+// the body (lbm::harmonic_fill), not the ghost cells' probe values and a plane through them. Why:
+// across the water surface P is hydrostatic in the water and nearly constant in the air; a plane
+// through both, or probe values that jump between neighbouring cells, put pressures on the air side
+// of the inside that p* = P / rho turns into up to 833 times their size. A hydrostatic (linear) P is
+// continued exactly.
+void Coupling::harmonic_inside_pressure(FluidAccess& fluid) {
+  std::vector<std::size_t> forced;
+  for (std::size_t n : field_.cells)
+    if (field_.fraction[n] != 0) forced.push_back(n);
+  const lbm::Block& b = grid_.block;
+  const std::array<std::ptrdiff_t, 3> o{1, b.offset({0, 1, 0}), b.offset({0, 0, 1})};
+  lbm::harmonic_fill(forced, field_.fraction.data(), o, [&](std::size_t m) {
+    const std::size_t k = interior(b, m);
+    return fluid.pstar(k) * fluid.density(k);
+  }, field_.pressure.data());
+  for (std::size_t n : forced) field_.pressure_weight[n] = 1;
 }
 
 void Coupling::state(lbm::StateArchive& a, const std::vector<EventHit>& history) {
@@ -281,6 +304,12 @@ void Coupling::state(lbm::StateArchive& a, const std::vector<EventHit>& history)
   a.array("inside_angular", previous_.angular.data(), 3);
   a.array("inside_weight_moment_arm", previous_.weight_moment_arm.data(), 3);
   a.value("inside_mass", previous_.mass);
+  std::vector<double> cells(previous_.cells.begin(), previous_.cells.end());  // exact below 2^53
+  a.vector("inside_cells", cells);
+  if (a.restoring()) previous_.cells.assign(cells.begin(), cells.end());
+  a.vector("inside_forced_density", previous_.forced_density);
+  a.vector("inside_j", previous_.j);
+  a.vector("inside_arm_cross_j", previous_.arm_cross_j);
   a.flag("inside_known", have_previous_);
   a.array("applied_force", applied_.force.data(), 3);
   a.array("applied_torque", applied_.torque.data(), 3);
@@ -300,11 +329,18 @@ InsideFluid Coupling::inside_fluid(FluidAccess& fluid) const {
   for (std::size_t n : field_.cells) {
     const double rho = fluid.density(n), forced = field_.fraction[n] * rho, m = field_.volume[n] * rho;
     const std::array<double, 3> j = fluid.population_momentum(n);
-    const Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n);
+    const Vec3 un(j[0], j[1], j[2]), arm = lattice_arm(n), rj = arm.cross(un);
     r.momentum += forced * un;
-    r.angular += forced * arm.cross(un);
+    r.angular += forced * rj;
     r.weight_moment_arm += m * arm;
     r.mass += m;
+    if (field_.fraction[n] == 0) continue;
+    r.cells.push_back(n);
+    r.forced_density.push_back(forced);
+    for (int a = 0; a < 3; ++a) {
+      r.j.push_back(un[a]);
+      r.arm_cross_j.push_back(rj[a]);
+    }
   }
   return r;
 }
@@ -323,6 +359,41 @@ Vec3 Coupling::outside_fluid_momentum(FluidAccess& fluid) const {
   return grid_.units.velocity_to_si(grid_.units.mass_to_si(1.0)) * P;
 }
 
+// M^{n+1} - M^n without the change of the inside's content (coupling.hpp): one merge of the two
+// sorted cell lists, in cell order.
+std::pair<Vec3, Vec3> inside_change(const InsideFluid& before, const InsideFluid& after) {
+  const auto vec = [](const std::vector<double>& v, std::size_t k) { return Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]); };
+  Vec3 dP = Vec3::Zero(), dL = Vec3::Zero(), jP = Vec3::Zero(), jL = Vec3::Zero();
+  double exchanged_density = 0, exchanged = 0;
+  std::size_t a = 0, b = 0;
+  const std::size_t na = after.cells.size(), nb = before.cells.size();
+  while (a < na || b < nb) {
+    if (b == nb || (a < na && after.cells[a] < before.cells[b])) {  // joins the map
+      const double B = after.forced_density[a] > 0 ? 1.0 : 0.0;
+      jP += B * vec(after.j, a);
+      jL += B * vec(after.arm_cross_j, a);
+      exchanged_density += after.forced_density[a];
+      exchanged += B;
+      ++a;
+    } else if (a == na || before.cells[b] < after.cells[a]) {  // leaves it
+      const double B = before.forced_density[b] > 0 ? 1.0 : 0.0;
+      jP -= B * vec(before.j, b);
+      jL -= B * vec(before.arm_cross_j, b);
+      exchanged_density += before.forced_density[b];
+      exchanged += B;
+      ++b;
+    } else {  // in both
+      const double m = after.forced_density[a];
+      dP += m * (vec(after.j, a) - vec(before.j, b));
+      dL += m * (vec(after.arm_cross_j, a) - vec(before.arm_cross_j, b));
+      ++a;
+      ++b;
+    }
+  }
+  const double rho_x = exchanged > 0 ? exchanged_density / exchanged : 0.0;
+  return {dP + rho_x * jP, dL + rho_x * jL};
+}
+
 LatticeLoad Coupling::forcing_load(const InsideFluid& before, const InsideFluid& after) const {
   const std::size_t N = grid_.block.padded_cells();
   LatticeLoad L;
@@ -333,8 +404,10 @@ LatticeLoad Coupling::forcing_load(const InsideFluid& before, const InsideFluid&
   }
   const auto& gl = options_.gravity_lattice;
   const Vec3 g(gl[0], gl[1], gl[2]);
-  L.force += after.momentum - before.momentum - after.mass * g;
-  L.torque += after.angular - before.angular - after.weight_moment_arm.cross(g);
+  const auto [dP, dL] = options_.content_free ? inside_change(before, after)
+                                              : std::pair<Vec3, Vec3>(after.momentum - before.momentum, after.angular - before.angular);
+  L.force += dP - after.mass * g;
+  L.torque += dL - after.weight_moment_arm.cross(g);
   return L;
 }
 
@@ -355,11 +428,27 @@ LatticeLoad Coupling::pressure_load(FluidAccess& fluid) const {
     rn += (lattice_arm(sc.cell) + sc.depth * nrm).dot(nrm);
   }
   const double area = rn > 0 ? 3.0 * vol / rn : 1.0;
-  LatticeLoad L;
+  // The pressures less their mean over the outer cells: a uniform level adds nothing on a closed
+  // surface, but the staircase's sum n dA is not zero (1.3% of the area for a sphere of R = 8
+  // cells), and p* is the deviation from the hydrostatic start (zero at the top), so a deep body
+  // carries a level of rho g depth. Measured before: a 1e-4 level (lattice) gave +3.7% of the
+  // buoyancy, and the dolphin 4.5 m below the surface (44 kPa; 2 kN on 1.3% of its 3.9 m^2 against
+  // its weight of 3.1 kN) slowed from 4 to 1.5 m/s within 0.6 s, where without gravity and surface
+  // it kept 2.75 m/s.
+  std::vector<double> pressure;
+  double mean = 0;
   for (const lbm::SolidSurfaceCell& sc : field_.surface) {
     if (sc.depth > 1.0) continue;
     const ProbePressure pp = probe_pressure(sc, fluid, grid_.block, options_.gravity_lattice);
-    const double p = area * (pp.P / 3.0 - (sc.distance - sc.depth) * pp.gn * pp.rho);
+    pressure.push_back(pp.P / 3.0 - (sc.distance - sc.depth) * pp.gn * pp.rho);
+    mean += pressure.back();
+  }
+  if (!pressure.empty()) mean /= double(pressure.size());
+  LatticeLoad L;
+  std::size_t k = 0;
+  for (const lbm::SolidSurfaceCell& sc : field_.surface) {
+    if (sc.depth > 1.0) continue;
+    const double p = area * (pressure[k++] - mean);
     const Vec3 nrm(sc.normal[0], sc.normal[1], sc.normal[2]);
     L.force -= p * nrm;
     L.torque -= (lattice_arm(sc.cell) + sc.depth * nrm).cross(p * nrm);

@@ -30,6 +30,18 @@
 // moving body newly covers receives the forcing rho (u_s - u) once, and M^{n+1} - M^n must count all
 // of it. Measured with V in M: a sphere entering water at 2.17 m/s was braked about four times too
 // hard.
+// The content of the body does not push it. M^{n+1} - M^n is taken as
+//   sum over the cells in both maps of (B rho)^{n+1} (j^{n+1} - j^n)
+//   + rho_x (sum over the cells joining the map of B j^{n+1} - sum over those leaving it of B j^n),
+// rho_x the mean density of the joining and leaving cells: the change of the inside fluid's velocity,
+// not of its mass. Where the density is uniform this is M^{n+1} - M^n itself, so the momentum
+// bookkeeping above is unchanged. Where it is not (a body crossing the water surface), the mass
+// of the inside changes as the body moves through the surface (its density follows the fluid
+// outside: freesurface/two_phase.hpp), and d(m) u is no force anyone applied: the model carries u,
+// not rho u, so the inside obeys rho Du/Dt = forces, and the load needs sum rho Du/Dt. The joining
+// cells at the front and the leaving cells at the back (air and water, for a body leaving the
+// water) take one density, because that exchange is the body's motion through its own volume, not
+// a flux of mass. @@MEASURE@@
 //
 // A free-slip body: the ghost cells take the body's velocity only for the normal component and their
 // probe's tangential velocity, so the fluid slides along the surface. Its load is the surface
@@ -44,6 +56,7 @@
 // A body centred on symmetry planes (free-slip faces) gets the load of its mirror images too.
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "immersed_body.hpp"
@@ -105,11 +118,20 @@ struct ProbePressure {
 ProbePressure probe_pressure(const lbm::SolidSurfaceCell& s, const FluidAccess& fluid, const lbm::Block& b,
                              const std::array<double, 3>& g_lat);
 
-// The fluid inside a body: M = sum B rho j, its angular momentum about x_G, sum V rho r and sum V rho.
+// The fluid inside a body: M = sum B rho j, its angular momentum about x_G, sum V rho r and sum V rho;
+// per forced cell (increasing cell order) its B rho, j and r x j, for the load's content-free
+// difference (Coupling::forcing_load).
 struct InsideFluid {
   Vec3 momentum = Vec3::Zero(), angular = Vec3::Zero(), weight_moment_arm = Vec3::Zero();
   double mass = 0;
+  std::vector<std::size_t> cells;
+  std::vector<double> forced_density;  // B rho
+  std::vector<double> j, arm_cross_j;  // 3 per cell
 };
+
+// M^{n+1} - M^n (force) and the same for the angular momentum (torque), without the change of the
+// inside's content (the comment at the top).
+std::pair<Vec3, Vec3> inside_change(const InsideFluid& before, const InsideFluid& after);
 
 // The load in lattice units: force and torque about x_G.
 struct LatticeLoad {
@@ -118,7 +140,13 @@ struct LatticeLoad {
 
 struct CouplingOptions {
   bool free_slip = false;      // [body] wall = "free_slip"
-  bool sets_pressure = false;  // the ghost and solid cells' p* targets (lbm/solid.hpp: one-fluid cases)
+  bool sets_pressure = false;  // the ghost and solid cells' pressure targets (lbm/solid.hpp)
+  // The forced cells' P: the harmonic extension of the fluid's P around the body (two-phase cases),
+  // not the probes' values and their least-squares plane (one-fluid cases; Coupling::ghost_targets).
+  bool harmonic_pressure = false;
+  // The load's M^{n+1} - M^n without the change of the inside's content (inside_change; two-phase
+  // cases with [body] inside = "outside"), else the plain difference of the sums.
+  bool content_free = false;
   std::array<double, 3> gravity_lattice{0, 0, 0};
   // Per axis, whether the body's centre lies on a symmetry plane normal to it.
   std::array<bool, 3> mirror{false, false, false};
@@ -148,6 +176,12 @@ class Coupling {
   const lbm::SolidField& field() const { return field_; }
   const Grid& grid() const { return grid_; }
   double mirror_factor() const { return mirror_factor_; }
+  // The unit vector against gravity (y without gravity): what body.csv's low and high are along.
+  Vec3 up() const {
+    const auto& g = options_.gravity_lattice;
+    const Vec3 v(-g[0], -g[1], -g[2]);
+    return v.norm() > 0 ? Vec3(v / v.norm()) : Vec3(0, 1, 0);
+  }
 
   // Stage 1: the body at t^n: its shape (Kinematics::set_time), its map and the ghost cells'
   // targets from the fluid at t^n; before the first step, also the fluid momentum inside it.
@@ -164,6 +198,7 @@ class Coupling {
   LatticeLoad forcing_load(const InsideFluid& before, const InsideFluid& after) const;
   LatticeLoad pressure_load(FluidAccess& fluid) const;
   Vec3 lattice_arm(std::size_t n) const;  // r = x_cell - x_G in cells
+  void harmonic_inside_pressure(FluidAccess& fluid);  // ghost_targets, two-phase cases
   // The momentum of the fluid outside the body, sum (1 - B) rho j over the interior cells, SI (kg m/s),
   // in increasing cell order: with the body's momentum, what a periodic box without gravity conserves.
   Vec3 outside_fluid_momentum(FluidAccess& fluid) const;

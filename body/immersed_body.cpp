@@ -52,6 +52,21 @@ Vec3 ImmersedBody::velocity_at(const Vec3& x) const {
   return motion_.at(x) + p.q * kin_->deformation_velocity(p.to_body(x));
 }
 
+double ImmersedBody::world_support(const Vec3& d) const {
+  const RigidBodyState& s = dyn_->state();
+  const Vec3 db = s.q.conjugate() * d;
+  return d.dot(s.x) + kin_->support(db) - db.dot(c0_);
+}
+
+std::optional<TriangleMesh> ImmersedBody::world_surface() const {
+  const TriangleMesh* m = kin_->surface_mesh();
+  if (!m) return std::nullopt;
+  const RigidBodyState& s = dyn_->state();
+  TriangleMesh w = *m;
+  for (Vec3& v : w.vertices) v = s.x + s.q * (v - c0_);
+  return w;
+}
+
 Aabb ImmersedBody::world_bounds() const {
   const Aabb b = kin_->bounds();
   const RigidBodyState& s = dyn_->state();

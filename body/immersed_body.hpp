@@ -50,6 +50,10 @@ class ImmersedBody {
   Vec3 surface_normal(const Vec3& x, double h) const;
   Vec3 velocity_at(const Vec3& x) const;        // m/s, world point: rigid plus deformation part
   Aabb world_bounds() const;
+  // max over the body of d . x, world frame (Kinematics::support): -extent(-up) is the lowest point.
+  double world_support(const Vec3& d) const;
+  // The surface mesh in the world frame (m), or nothing for an analytic shape (field output).
+  std::optional<TriangleMesh> world_surface() const;
 
  private:
   std::shared_ptr<Kinematics> kin_;

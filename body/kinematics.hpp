@@ -17,12 +17,14 @@
 // and to carry no net momentum (the swimmer's Procrustes step); the forcing, the ghost cells and the
 // load read the velocity through ImmersedBody::velocity_at whatever the deformation does.
 #include <memory>
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "lbm/state.hpp"
+#include "mesh.hpp"
 #include "shapes.hpp"
 
 namespace leap::body {
@@ -88,6 +90,16 @@ class Kinematics {
   virtual MassProperties mass_properties() const = 0;  // unit density, body frame
   virtual Mat3 inertia_rate() const = 0;               // dJ/dt at unit density, body frame (kg m^2/s per kg/m^3)
   virtual Aabb bounds() const = 0;                     // body frame
+  // The body's surface as a closed triangle mesh in the body frame, for the field output; nullptr
+  // for an analytic shape.
+  virtual const TriangleMesh* surface_mesh() const { return nullptr; }
+  // max over the body of d . s (body frame; Shape::support): default from bounds().
+  virtual double support(const Vec3& d) const {
+    const Aabb b = bounds();
+    double s = 0;
+    for (int a = 0; a < 3; ++a) s += std::max(d[a] * b.lo[a], d[a] * b.hi[a]);
+    return s;
+  }
   virtual std::string describe() const = 0;
   // Called once when the body is built, after the case file's degrees of freedom are set: a
   // kinematics may prescribe rigid degrees of freedom (functions of time) and register event actions.
@@ -114,6 +126,11 @@ class RigidKinematics : public Kinematics {
   MassProperties mass_properties() const override { return mass_; }
   Mat3 inertia_rate() const override { return Mat3::Zero(); }
   Aabb bounds() const override { return shape_->bounds(); }
+  double support(const Vec3& d) const override { return shape_->support(d); }
+  const TriangleMesh* surface_mesh() const override {
+    const auto* m = dynamic_cast<const MeshShape*>(shape_.get());
+    return m ? &m->mesh() : nullptr;
+  }
   std::string describe() const override { return shape_->describe(); }
   const Shape& shape() const { return *shape_; }
 

@@ -1,6 +1,7 @@
 #include "mesh.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -424,6 +425,12 @@ Vec3 MeshShape::distance_gradient(const Vec3& p) const {
   Vec3 g;
   signed_distance_within(p, 1e150, &g);
   return g;
+}
+
+double MeshShape::support(const Vec3& d) const {
+  double s = -std::numeric_limits<double>::infinity();
+  for (const Vec3& v : mesh_.vertices) s = std::max(s, d.dot(v));
+  return s;
 }
 
 std::string MeshShape::describe() const {

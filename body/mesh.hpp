@@ -73,6 +73,7 @@ class MeshShape final : public Shape {
   Vec3 distance_gradient(const Vec3& p) const;
   MassProperties mass_properties() const override { return mass_; }
   Aabb bounds() const override { return nodes_.empty() ? Aabb{} : nodes_[0].box; }
+  double support(const Vec3& d) const override;  // over the vertices
   std::string describe() const override;
   const TriangleMesh& mesh() const { return mesh_; }
   // Moves the vertices (same count and faces; the surface must stay closed and not self-intersect):

@@ -36,7 +36,15 @@ MassProperties Sphere::mass_properties() const {
   return m;
 }
 
+double Shape::support(const Vec3& d) const {
+  const Aabb b = bounds();
+  double s = 0;
+  for (int a = 0; a < 3; ++a) s += std::max(d[a] * b.lo[a], d[a] * b.hi[a]);
+  return s;
+}
+
 Aabb Sphere::bounds() const { return {Vec3::Constant(-r_), Vec3::Constant(r_)}; }
+double Sphere::support(const Vec3& d) const { return r_ * d.norm(); }
 std::string Sphere::describe() const { return "sphere, radius " + std::to_string(r_) + " m"; }
 
 Ellipsoid::Ellipsoid(const Vec3& semi_axes) : a_(semi_axes) {
@@ -109,6 +117,7 @@ MassProperties Ellipsoid::mass_properties() const {
 }
 
 Aabb Ellipsoid::bounds() const { return {-a_, a_}; }
+double Ellipsoid::support(const Vec3& d) const { return a_.cwiseProduct(d).norm(); }
 std::string Ellipsoid::describe() const { return "ellipsoid, semi-axes " + fmt3(a_) + " m"; }
 
 Box::Box(const Vec3& half_extents) : h_(half_extents) {
@@ -130,6 +139,7 @@ MassProperties Box::mass_properties() const {
 }
 
 Aabb Box::bounds() const { return {-h_, h_}; }
+double Box::support(const Vec3& d) const { return h_.cwiseProduct(d.cwiseAbs()).sum(); }
 std::string Box::describe() const { return "box, half extents " + fmt3(h_) + " m"; }
 
 Cylinder::Cylinder(double radius, double half_length) : r_(radius), h_(half_length) {
@@ -150,6 +160,7 @@ MassProperties Cylinder::mass_properties() const {
 }
 
 Aabb Cylinder::bounds() const { return {Vec3(-r_, -r_, -h_), Vec3(r_, r_, h_)}; }
+double Cylinder::support(const Vec3& d) const { return r_ * std::hypot(d[0], d[1]) + h_ * std::abs(d[2]); }
 std::string Cylinder::describe() const {
   return "cylinder along z, radius " + std::to_string(r_) + " m, length " + std::to_string(2 * h_) + " m";
 }

@@ -41,6 +41,9 @@ class Shape {
   virtual double signed_distance(const Vec3& p) const = 0;  // m, < 0 inside
   virtual MassProperties mass_properties() const = 0;
   virtual Aabb bounds() const = 0;
+  // The support function, max over the body of d . x (body frame): the extent along d. Default: the
+  // bounds' corners (an upper bound); the shapes below give it exactly.
+  virtual double support(const Vec3& d) const;
   virtual std::string describe() const = 0;
 };
 
@@ -50,6 +53,7 @@ class Sphere final : public Shape {
   double signed_distance(const Vec3& p) const override { return p.norm() - r_; }
   MassProperties mass_properties() const override;
   Aabb bounds() const override;
+  double support(const Vec3& d) const override;
   std::string describe() const override;
 
  private:
@@ -63,6 +67,7 @@ class Ellipsoid final : public Shape {
   double signed_distance(const Vec3& p) const override;
   MassProperties mass_properties() const override;
   Aabb bounds() const override;
+  double support(const Vec3& d) const override;
   std::string describe() const override;
 
  private:
@@ -76,6 +81,7 @@ class Box final : public Shape {
   double signed_distance(const Vec3& p) const override;
   MassProperties mass_properties() const override;
   Aabb bounds() const override;
+  double support(const Vec3& d) const override;
   std::string describe() const override;
 
  private:
@@ -89,6 +95,7 @@ class Cylinder final : public Shape {
   double signed_distance(const Vec3& p) const override;
   MassProperties mass_properties() const override;
   Aabb bounds() const override;
+  double support(const Vec3& d) const override;
   std::string describe() const override;
 
  private:

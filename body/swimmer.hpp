@@ -63,6 +63,8 @@ class Swimmer final : public Kinematics {
   MassProperties mass_properties() const override { return shape_.mass_properties(); }
   Mat3 inertia_rate() const override { return inertia_rate_; }
   Aabb bounds() const override { return shape_.bounds(); }
+  double support(const Vec3& d) const override { return shape_.support(d); }
+  const TriangleMesh* surface_mesh() const override { return &shape_.mesh(); }
   std::string describe() const override;
   void state(lbm::StateArchive& a) override;
   void constrain(RigidBody& dynamics) override { law_->constrain(dynamics); }

@@ -69,7 +69,11 @@ body::CouplingOptions coupling_options(const CaseSpec& c, const Units& u) {
   o.free_slip = b.wall == "free_slip";
   o.virtual_mass = b.virtual_mass;
   o.forced_outside = b.forced_outside;
-  o.sets_pressure = !c.two_phase || c.two_phase->one_fluid;  // lbm/solid.hpp: one-fluid cases only
+  const bool one_fluid = !c.two_phase || c.two_phase->one_fluid;
+  const bool outside = !one_fluid && b.inside == "outside";
+  o.content_free = outside;
+  o.sets_pressure = one_fluid || (outside && !o.free_slip);  // lbm/solid.hpp
+  o.harmonic_pressure = outside;
   for (int a = 0; a < 3; ++a) o.gravity_lattice[std::size_t(a)] = u.acceleration_to_lattice(c.acceleration[a]);
   // A body whose centre lies on a free-slip face is one half of a symmetric body (coupling.hpp).
   for (int a = 0; a < 3; ++a)
@@ -100,7 +104,9 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
     for (int y = 0; y < c.cells[1]; ++y)
       for (int x = 0; x < c.cells[0]; ++x) {
         const body::Vec3 p = g.cell_centre(x, y, z);
-        const double B = body::solid_fraction(b.signed_distance(p), c.dx);
+        const double psi = b.signed_distance(p);
+        const double B = spec.start_layer > 0 ? std::max(body::solid_fraction(psi, c.dx), std::clamp(1.0 - psi / (c.dx * spec.start_layer), 0.0, 1.0))
+                                              : body::solid_fraction(psi, c.dx);
         if (B <= 0) continue;
         const body::Vec3 us = deforms ? body::Vec3(rigid.at(p) + pl.q * b.kinematics().deformation_velocity(pl.to_body(p)))
                                       : rigid.at(p);
@@ -118,7 +124,7 @@ void BodyOutput::open(const std::filesystem::path& dir, std::optional<long> afte
   } else {
     series_.open(dir / "body.csv");
     series_ << "step,time_s,x_m,y_m,z_m,qw,qx,qy,qz,roll_deg,pitch_deg,yaw_deg,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,"
-               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m";
+               "wz_rad_s,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m,low_m,high_m";
     for (const auto& [name, value] : kinematics_->series(body::Placement{})) series_ << "," << name;
     series_ << "\n";
   }
@@ -150,6 +156,7 @@ void BodyOutput::record(const body::Loads& loads, const std::vector<body::EventH
 }
 
 void BodyOutput::state(lbm::StateArchive& a) {
+  if (jump_) jump_->state(a);
   a.array("load_force", last_.force.data(), 3);
   a.array("load_torque", last_.torque.data(), 3);
   a.array("load_force_sum", force_sum_.data(), 3);
@@ -218,9 +225,10 @@ void BodyOutput::write_series(long step, double t, const body::Coupling& couplin
   torque_sum_.setZero();
   load_steps_ = 0;
   series_ << fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},"
-                         "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
+                         "{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
                          step, t, s.x[0], s.x[1], s.x[2], s.q.w(), s.q.x(), s.q.y(), s.q.z(), e[0], e[1], e[2], v[0], v[1],
-                         v[2], w[0], w[1], w[2], F[0], F[1], F[2], T[0], T[1], T[2]);
+                         v[2], w[0], w[1], w[2], F[0], F[1], F[2], T[0], T[1], T[2],
+                         -coupling.body().world_support(-coupling.up()), coupling.body().world_support(coupling.up()));
   std::string extra;
   for (const auto& [name, value] : coupling.body().kinematics().series(coupling.body().placement())) extra += fmt::format(",{:.9g}", value);
   series_ << extra << "\n";

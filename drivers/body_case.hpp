@@ -7,6 +7,7 @@
 // Angles: R = Rz(yaw) Ry(pitch) Rx(roll), the rotations about the world axes x (roll), y (pitch)
 // and z (yaw) applied in that order; roll and yaw in (-180, 180], pitch in [-90, 90] degrees.
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -16,6 +17,7 @@
 
 #include "body/coupling.hpp"
 #include "case_spec.hpp"
+#include "jump.hpp"
 #include "lbm/state.hpp"
 #include "units.hpp"
 
@@ -32,6 +34,8 @@ body::CouplingOptions coupling_options(const CaseSpec& c, const Units& u);
 // The initial fluid velocity inside the body is the body's material velocity (blended by B over the
 // surface cells), so that the internal fluid does not start as extra mass to be accelerated: on an
 // axis the dynamics constrains, its imposed velocity; on a free one, the case file's initial velocity.
+// With [body] start_layer = s > 0 the fluid outside the surface takes the weight max(B, 1 - psi / s)
+// (psi in cells), so the layer that the no-slip ghost cells drag with the body starts moving with it.
 // ux, uy, uz: interior cells, x fastest, lattice units.
 void body_initial_velocity(const CaseSpec& c, const Units& u, const body::ImmersedBody& b, std::vector<double>& ux,
                            std::vector<double>& uy, std::vector<double>& uz);
@@ -39,8 +43,21 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
 // body.csv, events.csv and the body's part of summary.json.
 class BodyOutput {
  public:
-  explicit BodyOutput(const BodySpec& spec)
-      : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {}
+  explicit BodyOutput(const BodySpec& spec, double gravity = 0)
+      : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {
+    if (spec.jump_surface) {
+      const auto& q = spec.orientation;  // [w, x, y, z]
+      const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
+      const body::Mat3 R = r.toRotationMatrix();
+      jump_.emplace(*spec.jump_surface, 0.8, gravity, spec.velocity[1], std::atan2(-R(1, 0), R(0, 0)) * 180.0 / M_PI);
+    }
+  }
+  // After each step of a swimmer with the paper's schedule: the jump's figures (jump.hpp).
+  void track(double t, double dt, const body::Coupling& coupling, const body::Loads& loads,
+             const std::vector<body::EventHit>& hits) {
+    if (jump_) jump_->step(t, dt, coupling, loads, hits);
+  }
+  std::string jump_summary() const { return jump_ ? jump_->summary() : ""; }
   // New files; or, continuing from step `after` (a restart), body.csv cut back to that step and
   // events.csv written anew from the restored events.
   void open(const std::filesystem::path& dir, std::optional<long> after = std::nullopt);
@@ -60,6 +77,7 @@ class BodyOutput {
   const BodyEventSpec& first_event_spec() const { return first_event_; }
 
  private:
+  std::optional<JumpTracker> jump_;
   body::Loads last_{};  // SI, last step
   // Sums of the load over the steps since the last body.csv row. Why the mean and not the last
   // step's load: a moving body's load takes one-step kicks as cells join or leave its map, at the

@@ -188,6 +188,14 @@ void read_body_placement(Section& s, const CaseSpec& c, BodySpec& b) {
     }
     if (std::abs(std::sqrt(n2) - 1) > 1e-6) s.fail("orientation", fmt::format("the quaternion must have norm 1 (it has {:.9g})", std::sqrt(n2)));
   }
+  // The paper's theta_z (sec. 3): for a body whose head points along its -x axis, swimming towards
+  // -x in the x-y plane, the angle of the head above the horizontal; the orientation is the
+  // rotation by -theta_z about z.
+  if (s.has("theta_z")) {
+    if (s.has("orientation")) s.fail("theta_z", "give either orientation or theta_z, not both");
+    const double th = s.number("theta_z", 0.0, -180.0, 180.0, false, "degrees") * M_PI / 180.0;
+    b.orientation = {std::cos(-th / 2), 0.0, 0.0, std::sin(-th / 2)};
+  }
 }
 
 // [body] velocities, wetting, wall, and the degrees of freedom per world axis.
@@ -198,6 +206,8 @@ void read_body_motion(Section& s, BodySpec& b) {
   b.wall = s.choice("wall", {"no_slip", "free_slip"}, "no_slip");
   b.virtual_mass = s.number("virtual_mass", 0.0, 0.0, 100.0);
   b.forced_outside = s.number("forced_outside", s.has("swimming") ? 0.5 : 0.0, 0.0, 0.9, false, "cells");
+  b.start_layer = s.number("start_layer", 0.0, 0.0, 4.0, false, "cells");
+  b.inside = s.choice("inside", {"transported", "outside"}, "transported");
   const std::vector<std::string> dofs{"free", "fixed", "prescribed"};
   for (const char* key : {"translation", "rotation"}) {
     if (!s.has(key)) continue;
@@ -256,6 +266,7 @@ void read_body_kinematics(Section& s, const CaseSpec& c, BodySpec& b) {
   const auto* mesh = dynamic_cast<const body::MeshShape*>(b.shape.get());
   if (!mesh) s.fail("swimming", "a swimmer's shape is a mesh, dolphin or eel");
   b.kinematics = read_swimming(w, c.file.string(), b, mesh->mesh(), b.swimmer_length, c.dx, b.shape);
+  if (w.string("schedule").value_or("none") == "paper") b.jump_surface = w.number("surface", 0.0, -kHuge, kHuge, false, "m");
 }
 
 BodySpec read_body(Section& s, const CaseSpec& c) {
@@ -463,7 +474,7 @@ void read_output(CaseReader& r, CaseSpec& c) {
 
 }  // namespace
 
-CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
+CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides, const std::string& preset) {
   CaseSpec c;
   c.dir = case_dir;
   c.file = case_dir / "case.toml";
@@ -471,7 +482,7 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
     throw CaseError(case_dir.string() + ": not a case directory (it does not exist)");
   if (!std::filesystem::exists(c.file))
     throw CaseError(c.file.string() + ": missing file (a case directory holds case.toml)");
-  CaseReader r(c.file.string(), overrides);
+  CaseReader r(c.file.string(), overrides, preset);
 
   Section& cs = r.section("case");
   c.name = cs.string("name").value_or(std::filesystem::absolute(case_dir).lexically_normal().filename().string());

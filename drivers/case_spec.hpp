@@ -94,6 +94,16 @@ struct BodySpec {
   // body/coupling.hpp CouplingOptions::forced_outside, cells: by default 0.5 for a swimmer (its fins
   // and tail are thinner than a cell), 0 for a rigid body.
   double forced_outside = 0;
+  // The fluid within this distance (cells) outside the surface starts with the body's velocity,
+  // tapered linearly to the fluid's own at its outer edge (body_initial_velocity).
+  double start_layer = 0;
+  // Two-phase cases: what the fluid inside a body is (docs/bodies.md, "The inside of a body"):
+  // "transported", the phase its populations carry through it, with p* free; or "outside", a
+  // density that follows the fluid around it (the harmonic extension of its phi) and, with a
+  // no-slip wall, the extrapolated pressure and the load without the inside's change of content.
+  std::string inside = "transported";
+  // [body.swimming] schedule = "paper": its surface y_I (m), for the jump's figures (jump.hpp).
+  std::optional<double> jump_surface;
   std::array<std::string, 3> translation{"free", "free", "free"}, rotation{"free", "free", "free"};
   std::vector<BodyEventSpec> events;
 };
@@ -146,6 +156,7 @@ struct CaseSpec {
 };
 
 // Reads CASE_DIR/case.toml (with --set overrides) and validates it. Throws CaseError.
-CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides = {});
+CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides = {},
+                   const std::string& preset = "");
 
 }  // namespace leap::drivers

@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "bench.hpp"
+#include "compare.hpp"
 #include "mesh_info.hpp"
 #include "run.hpp"
+#include "sweep.hpp"
 #include "toml_reader.hpp"
 
 int main(int argc, char** argv) {
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
   r->add_option("case_dir", run_dir, "case directory")->required();
   r->add_option("--output,-o", out_dir, "output directory (default: [output] directory in the case)");
   r->add_option("--set", run.overrides, "override a case key: section.key=value (TOML value)");
+  r->add_option("--preset", run.preset, "apply the case file's [presets.NAME] before --set");
   const auto positive = [](const std::string& v) -> std::string {
     try {
       return std::stod(v) > 0 ? "" : "must be positive, got " + v;
@@ -45,6 +48,8 @@ int main(int argc, char** argv) {
   auto* c = app.add_subcommand("check", "validate a case directory and print its unit conversion");
   c->add_option("case_dir", check_dir, "case directory")->required();
   c->add_option("--set", check_sets, "override a case key: section.key=value");
+  std::string check_preset;
+  c->add_option("--preset", check_preset, "apply the case file's [presets.NAME] before --set");
 
   leap::drivers::BenchOptions bench;
   auto* b = app.add_subcommand("bench", "time the fused collide-stream kernel against STREAM bandwidth");
@@ -79,16 +84,46 @@ int main(int argc, char** argv) {
   md->add_option("--around", dolphin.around, "vertices per ring (16-10000)");
   md->add_option("--out", dolphin_file, "output STL file");
 
+  std::string compare_dir, compare_reference;
+  bool compare_markdown = false;
+  auto* cmp = app.add_subcommand("compare", "a run's summary.json next to the paper's numbers (a reference CSV)");
+  cmp->add_option("run_dir", compare_dir, "output directory of a run (summary.json)")->required();
+  cmp->add_option("reference", compare_reference, "reference CSV: case,quantity,value,unit,where")->required();
+  cmp->add_flag("--markdown", compare_markdown, "a Markdown table (for the validation report)");
+
+  leap::drivers::SweepOptions sweep;
+  std::string sweep_dir, sweep_out;
+  bool sweep_no_plot = false;
+  auto* sw = app.add_subcommand("sweep", "run a case for every combination of varied keys; tabulate and plot the runs");
+  sw->add_option("case_dir", sweep_dir, "case directory")->required();
+  sw->add_option("--vary", sweep.vary,
+                 "KEY=V1,V2,...: TOML values split at top-level commas ([0,3,0],[0,4,0] is two); repeat for more "
+                 "keys, the first varying slowest");
+  sw->add_option("--output,-o", sweep_out, "output directory (default: CASE_DIR/sweep), one run_<k> per run");
+  sw->add_option("--set", sweep.overrides, "override a case key in every run: section.key=value (TOML value)");
+  sw->add_option("--preset", sweep.preset, "apply the case file's [presets.NAME] before --set");
+  auto* sweep_steps = sw->add_option("--steps", sweep.steps, "stop each run after N time steps")->check(positive);
+  auto* sweep_until = sw->add_option("--until", sweep.until, "stop each run at this simulated time (s)")->check(positive);
+  sweep_steps->excludes(sweep_until);
+  sw->add_flag("--no-plot", sweep_no_plot, "write no plot_sweep.py and trajectories.png");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*r) {
       if (!out_dir.empty()) run.output = out_dir;
       return leap::drivers::run_case(run_dir, run);
     }
-    if (*c) return leap::drivers::check_case(check_dir, check_sets);
+    if (*c) return leap::drivers::check_case(check_dir, check_sets, check_preset);
     if (*b) return leap::drivers::run_bench(bench);
     if (*mi) return leap::drivers::mesh_info(mesh_file, mesh_scale, mesh_density, std::cout, std::cerr);
     if (*md) return leap::drivers::mesh_dolphin(dolphin, dolphin_file, std::cout, std::cerr);
+    if (*cmp) return leap::drivers::compare_run(compare_dir, compare_reference, compare_markdown, std::cout);
+    if (*sw) {
+      sweep.case_dir = sweep_dir;
+      if (!sweep_out.empty()) sweep.output = sweep_out;
+      sweep.plot = !sweep_no_plot;
+      return leap::drivers::run_sweep(sweep, std::cout, std::cerr);
+    }
   } catch (const leap::drivers::CaseError& e) {
     std::cerr << "leap: error: " << e.what() << "\n";
     return 2;

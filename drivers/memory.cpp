@@ -37,12 +37,11 @@ StorageEstimate storage_per_cell(const CaseSpec& c) {
   const int qh = c.two_phase && c.two_phase->phase_lattice == "D3Q27" ? 27 : 15;
   const double pop = (qh + qg) * real * pad;
   const double phi = 8 * pad, velocity = 2 * 3 * 8 * pad;  // phi; u^n and u^(n+1)
-  // A body: the solid field (forcing weight, volume fraction, target velocity, force density, and
-  // in one-fluid cases the pressure target and weight, lbm/solid.hpp); the density's phase field
-  // near a wetting body is allocated only where a hydrophilic body touches the water and is not
-  // counted.
-  const bool body_pressure = !c.two_phase || c.two_phase->one_fluid;
-  const double solid = c.body ? 8.0 * (1 + 1 + 3 + 3 + (body_pressure ? 2 : 0)) * pad : 0;
+  // A body: the solid field (forcing weight, volume fraction, target velocity, force density, the
+  // pressure target and weight, lbm/solid.hpp) and, with a transported phase, the density's phase
+  // field (freesurface/two_phase.hpp: the body's inside follows the fluid outside).
+  const bool density_phase = c.two_phase && !c.two_phase->one_fluid;
+  const double solid = c.body ? 8.0 * (1 + 1 + 3 + 3 + 2 + (density_phase ? 1 : 0)) * pad : 0;
   e.bytes_per_cell = pop + phi + velocity + solid + flow_field;
   e.after_setup = solid + flow_field;
   // The initial phi, p* and u (model_two_phase.hpp), and with gravity or the capillary start the

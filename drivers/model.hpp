@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "body/mesh.hpp"
 #include "case_spec.hpp"
 #include "lbm/single_phase.hpp"
 #include "units.hpp"
@@ -32,6 +33,9 @@ class Model {
   virtual void write_series(long /*step*/, double /*time*/) {}
   // The "body" object of summary.json, or "" when there is none.
   virtual std::string body_summary() const { return ""; }
+  virtual std::string jump_summary() const { return ""; }  // the jump's figures (jump.hpp), or ""
+  // The body's surface mesh now (world frame, m) for the field output; nothing without a mesh body.
+  virtual std::optional<body::TriangleMesh> body_surface() { return std::nullopt; }
   // With a body: its centre of mass (m) and its first event (time, level, axis), if it happened.
   struct BodyReference {
     std::array<double, 3> position{0, 0, 0};

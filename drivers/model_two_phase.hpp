@@ -63,7 +63,7 @@ class TwoPhaseModel final : public Model {
     }
     if (c.body) {
       coupling_ = std::make_unique<body::Coupling>(*body_, body_grid(c, u), coupling_options(c, u), fluid_);
-      output_ = std::make_unique<BodyOutput>(*c.body);
+      output_ = std::make_unique<BodyOutput>(*c.body, std::hypot(c.acceleration[0], c.acceleration[1], c.acceleration[2]));
     }
     one_fluid_ = tp.one_fluid;
     periodic_ = std::all_of(c.faces.begin(), c.faces.end(), [](const auto& f) { return f.type == lbm::FaceType::periodic; });
@@ -82,6 +82,7 @@ class TwoPhaseModel final : public Model {
     const body::Loads loads = coupling_->load(fluid_);  // 4. load: forcing reaction and internal fluid (or surface pressure)
     const auto hits = coupling_->advance(loads);       // 5. Newton-Euler over [t^n, t^n+1] (CVODE; events and their actions)
     output_->record(loads, hits, body_->dynamics().mass());
+    output_->track(body_->dynamics().time(), coupling_->grid().units.dt, *coupling_, loads, hits);
     if (failure_.empty()) failure_ = body_outside_domain(*body_, coupling_->grid());
   }
   void open_outputs(const std::filesystem::path& dir, std::optional<long> after) override {
@@ -96,6 +97,12 @@ class TwoPhaseModel final : public Model {
       if (const auto P = system_momentum()) output_->system_momentum(body::Vec3((*P)[0], (*P)[1], (*P)[2]));
   }
   std::string body_summary() const override { return output_ ? output_->summary(*coupling_) : ""; }
+  std::string jump_summary() const override { return output_ ? output_->jump_summary() : ""; }
+  std::optional<body::TriangleMesh> body_surface() override {
+    if (!body_) return std::nullopt;
+    body_->update();  // the shape at the dynamics' time (the next placement reuses it)
+    return body_->world_surface();
+  }
   std::optional<std::array<double, 3>> system_momentum() override {
     if (!coupling_) return std::nullopt;
     const body::Vec3 P = coupling_->outside_fluid_momentum(fluid_) + body_->dynamics().state().P + coupling_->held_impulse();
@@ -226,6 +233,7 @@ class TwoPhaseModel final : public Model {
     p.les_constant = tp.les_constant;
     p.capillary_start = tp.capillary_start;
     p.transport_phase = !tp.one_fluid;
+    p.body_density_from_outside = c.body && c.body->inside == "outside";
     p.omega_bulk = c.bulk_rate;
     for (int a = 0; a < 3; ++a) {
       p.gravity[a] = v.units.acceleration_to_lattice(c.acceleration[a]);

@@ -68,7 +68,7 @@ FieldWriter::FieldWriter(std::filesystem::path out_dir, const CaseSpec& c, const
   std::filesystem::create_directories(dir_ / "fields");
 }
 
-std::filesystem::path FieldWriter::write(long step, double time, const lbm::FlowField& f) {
+std::filesystem::path FieldWriter::write(long step, double time, const lbm::FlowField& f, const body::TriangleMesh* surface) {
   const std::string rel = fmt::format("fields/fields_{:08d}.h5", step);
   const std::filesystem::path path = dir_ / rel;
   hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -98,11 +98,32 @@ std::filesystem::path FieldWriter::write(long step, double time, const lbm::Flow
       });
     }
   }
+  if (surface) {
+    surface_vertices_ = surface->vertices.size();
+    surface_triangles_ = surface->faces.size();
+    std::vector<double> xyz;
+    xyz.reserve(3 * surface_vertices_);
+    for (const body::Vec3& v : surface->vertices) xyz.insert(xyz.end(), {v[0], v[1], v[2]});
+    std::vector<int> tri;
+    tri.reserve(3 * surface_triangles_);
+    for (const auto& t : surface->faces) tri.insert(tri.end(), {t[0], t[1], t[2]});
+    const hsize_t dv[2] = {hsize_t(surface_vertices_), 3}, dt[2] = {hsize_t(surface_triangles_), 3};
+    hid_t sv = H5Screate_simple(2, dv, nullptr), st = H5Screate_simple(2, dt, nullptr);
+    hid_t v = H5Dcreate2(file, "body_vertices", H5T_IEEE_F64LE, sv, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t t = H5Dcreate2(file, "body_triangles", H5T_STD_I32LE, st, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (v < 0 || t < 0) throw std::runtime_error("HDF5: cannot create the body surface in " + path.string());
+    h5_check(H5Dwrite(v, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, xyz.data()), "body_vertices");
+    h5_check(H5Dwrite(t, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, tri.data()), "body_triangles");
+    H5Dclose(v);
+    H5Dclose(t);
+    H5Sclose(sv);
+    H5Sclose(st);
+  }
   write_attribute(file, "time", time);
   write_attribute(file, "step", double(step));
   write_attribute(file, "dx", units_.dx);
   if (H5Fclose(file) < 0) throw std::runtime_error("HDF5: cannot write " + path.string() + " (disk full?)");
-  snapshots_.push_back({step, time, rel});
+  snapshots_.push_back({step, time, rel, surface != nullptr});
   write_xdmf();
   return path;
 }
@@ -113,7 +134,21 @@ void FieldWriter::write_xdmf() const {
   std::string s = "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n";
   s += "  <Grid Name=\"" + xml_escape(c.name) + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const Snapshot& sn : snapshots_) {
-    s += fmt::format("   <Grid Name=\"step_{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", sn.step, sn.time);
+    if (sn.surface) {  // the grid and the body surface at this time
+      s += fmt::format("   <Grid Name=\"step_{}\" GridType=\"Collection\" CollectionType=\"Spatial\">\n    <Time Value=\"{:.17g}\"/>\n",
+                       sn.step, sn.time);
+      s += "   <Grid Name=\"body\" GridType=\"Uniform\">\n";
+      s += fmt::format("    <Topology TopologyType=\"Triangle\" NumberOfElements=\"{}\">\n", surface_triangles_);
+      s += fmt::format("     <DataItem Dimensions=\"{} 3\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">{}:/body_triangles</DataItem>\n",
+                       surface_triangles_, sn.file);
+      s += "    </Topology>\n    <Geometry GeometryType=\"XYZ\">\n";
+      s += fmt::format("     <DataItem Dimensions=\"{} 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/body_vertices</DataItem>\n",
+                       surface_vertices_, sn.file);
+      s += "    </Geometry>\n   </Grid>\n";
+      s += fmt::format("   <Grid Name=\"fluid\" GridType=\"Uniform\">\n");
+    } else {
+      s += fmt::format("   <Grid Name=\"step_{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", sn.step, sn.time);
+    }
     // 3DCoRectMesh lists node counts and origin/spacing in z, y, x order.
     s += fmt::format("    <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"{} {} {}\"/>\n", nz + 1, ny + 1, nx + 1);
     s += "    <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
@@ -130,6 +165,7 @@ void FieldWriter::write_xdmf() const {
       s += "    </Attribute>\n";
     }
     s += "   </Grid>\n";
+    if (sn.surface) s += "   </Grid>\n";
   }
   s += "  </Grid>\n </Domain>\n</Xdmf>\n";
   const std::filesystem::path tmp = xdmf_.string() + ".tmp";
@@ -153,7 +189,8 @@ std::vector<std::pair<long, double>> FieldWriter::snapshots() const {
 
 void FieldWriter::restore(const std::vector<std::pair<long, double>>& s) {
   snapshots_.clear();
-  for (const auto& [step, time] : s) snapshots_.push_back({step, time, fmt::format("fields/fields_{:08d}.h5", step)});
+  for (const auto& [step, time] : s)
+    snapshots_.push_back({step, time, fmt::format("fields/fields_{:08d}.h5", step), surface_vertices_ > 0});
   write_xdmf();
 }
 

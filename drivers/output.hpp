@@ -2,6 +2,8 @@
 // What a run writes: HDF5 field snapshots indexed by one XDMF file (ParaView: File > Open >
 // fields.xdmf, "Xdmf Reader"), the CSV time series, summary.json and the log.
 #include <filesystem>
+
+#include "body/mesh.hpp"
 #include <fstream>
 #include <optional>
 #include <utility>
@@ -18,8 +20,16 @@ namespace leap::drivers {
 class FieldWriter {
  public:
   FieldWriter(std::filesystem::path out_dir, const CaseSpec& c, const Units& u);
-  // Writes fields/fields_<step>.h5 and rewrites fields.xdmf; returns the HDF5 path.
-  std::filesystem::path write(long step, double time, const lbm::FlowField& f);
+  // Writes fields/fields_<step>.h5 and rewrites fields.xdmf; returns the HDF5 path. With a body's
+  // surface (world frame, m), its vertices and triangles go into the same file, and each step of the
+  // XDMF is a spatial collection of the grid and the surface, so that ParaView shows both.
+  std::filesystem::path write(long step, double time, const lbm::FlowField& f, const body::TriangleMesh* surface = nullptr);
+  // The body surface's vertex and triangle counts (fixed for a run): set before a restart's
+  // restore(), whose snapshots then carry the surface.
+  void set_surface_size(std::size_t vertices, std::size_t triangles) {
+    surface_vertices_ = vertices;
+    surface_triangles_ = triangles;
+  }
   const std::filesystem::path& xdmf() const { return xdmf_; }
   // The snapshots written so far (step, time), for checkpoints; restore() sets them on a restart.
   std::vector<std::pair<long, double>> snapshots() const;
@@ -31,7 +41,9 @@ class FieldWriter {
     long step;
     double time;
     std::string file;  // relative to out_dir
+    bool surface = false;
   };
+  std::size_t surface_vertices_ = 0, surface_triangles_ = 0;
   std::filesystem::path dir_, xdmf_;
   const CaseSpec& case_;
   Units units_;

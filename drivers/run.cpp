@@ -107,6 +107,7 @@ void write_summary(const std::filesystem::path& out, const CaseSpec& c, const Co
       .add("lattice", lbm::lattice_name(c.lattice))
       .add("collision", lbm::collision_name(c.collision))
       .add("precision", lbm::precision_name(c.precision))
+      .add("origin_m", std::array<double, 3>{c.origin[0], c.origin[1], c.origin[2]})
       .add("dx_m", u.dx)
       .add("dt_s", u.dt)
       .add("tau", conv.tau)
@@ -125,14 +126,15 @@ void write_summary(const std::filesystem::path& out, const CaseSpec& c, const Co
                              .add("estimate_peak_bytes", r.memory.estimate)
                              .str(2));
   if (const std::string b = model.body_summary(); !b.empty()) s.add_raw("body", b);
+  if (const std::string j = model.jump_summary(); !j.empty()) s.add_raw("jump", j);
   pinch.summary(s);
   std::ofstream(out / "summary.json") << s.str() << "\n";
 }
 
 }  // namespace
 
-int check_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides) {
-  const CaseSpec c = read_case(case_dir, overrides);
+int check_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides, const std::string& preset) {
+  const CaseSpec c = read_case(case_dir, overrides, preset);
   const Conversion v = derive_conversion(c);
   check_memory(c);
   std::cout << describe(c, v) << "ok          " << c.file.string() << " is valid\n";
@@ -142,7 +144,7 @@ int check_case(const std::filesystem::path& case_dir, const std::vector<std::str
 // The run loop: the model's step (model.hpp; the two-phase step with a body lists its stages in
 // model_two_phase.hpp), then the diagnostics and outputs on their own schedules.
 int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
-  const CaseSpec c = read_case(case_dir, opt.overrides);
+  const CaseSpec c = read_case(case_dir, opt.overrides, opt.preset.value_or(""));
   const Conversion conv = derive_conversion(c);
   check_memory(c);  // before any allocation
   const MemoryNeed need = memory_needed(c);
@@ -174,6 +176,12 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
 
   lbm::FlowField field;
   FieldWriter fields(out, c, u);
+  // A body with a surface mesh is written with every field snapshot (output.hpp).
+  if (const auto m = model->body_surface()) fields.set_surface_size(m->vertices.size(), m->faces.size());
+  const auto write_fields = [&](long step, double t) {
+    const auto m = model->body_surface();
+    fields.write(step, t, field, m ? &*m : nullptr);
+  };
   RunResult r;
   long& n = r.steps;
   SeriesWriter series(out / "series.csv", runs_two_phase_kernel(c), restart ? std::optional<long>(resumed.step) : std::nullopt);
@@ -191,7 +199,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
     d0 = last;
     series.write(0, 0.0, d0);
     model->write_series(0, 0.0);
-    fields.write(0, 0.0, field);
+    write_fields(0, 0.0);
   }
 
   // A checkpoint of the state after step n, unless the fields have blown up (the last good
@@ -229,10 +237,10 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       r.message = guard.check(n, n * u.dt, last);
       if (!r.message.empty()) {
         r.status = "blow_up";
-        fields.write(n, n * u.dt, field);
+        write_fields(n, n * u.dt);
         break;
       }
-      if (field_due) fields.write(n, n * u.dt, field);
+      if (field_due) write_fields(n, n * u.dt);
     }
     progress.after_step(n, stepping, last);
     const bool wall_due =
@@ -241,7 +249,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
       r.message = checkpoint();
       if (!r.message.empty()) {
         r.status = "blow_up";
-        fields.write(n, n * u.dt, field);
+        write_fields(n, n * u.dt);
         break;
       }
     }

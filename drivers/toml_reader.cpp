@@ -191,7 +191,18 @@ void Section::check_unused() const {
   }
 }
 
-CaseReader::CaseReader(const std::string& path, const std::vector<std::string>& overrides)
+namespace {
+// Every key of `from` into `into`: tables merged key by key, anything else replaced.
+void merge_into(toml::table& into, const toml::table& from) {
+  for (const auto& [k, v] : from) {
+    toml::table* sub = into[k].as_table();
+    if (sub && v.is_table()) merge_into(*sub, *v.as_table());
+    else into.insert_or_assign(k, v);
+  }
+}
+}  // namespace
+
+CaseReader::CaseReader(const std::string& path, const std::vector<std::string>& overrides, const std::string& preset)
     : file_(path) {
   try {
     root_ = toml::parse_file(path);
@@ -199,6 +210,30 @@ CaseReader::CaseReader(const std::string& path, const std::vector<std::string>& 
     const auto& src = e.source();
     throw CaseError(path + ":" + std::to_string(src.begin.line) + ":" + std::to_string(src.begin.column) +
                     ": malformed TOML: " + std::string(e.description()));
+  }
+  if (const toml::node* ps = root_.get("presets")) {
+    const toml::table* t = ps->as_table();
+    if (!t) throw CaseError(case_message(file_, int(ps->source().begin.line), "presets", "expected a [presets] table of [presets.NAME] tables"));
+    for (const auto& [k, v] : *t)
+      if (!v.is_table())
+        throw CaseError(case_message(file_, int(v.source().begin.line), "presets." + std::string(k.str()),
+                                     "expected a table of keys: [presets." + std::string(k.str()) + "]"));
+    if (!preset.empty()) {
+      const toml::table* chosen = t->get_as<toml::table>(preset);
+      if (!chosen) {
+        std::string names;
+        for (const auto& [k, v] : *t) names += (names.empty() ? "" : ", ") + std::string(k.str());
+        throw CaseError(file_ + ": --preset " + preset + ": no [presets." + preset + "] in the case (it has: " +
+                        (names.empty() ? "none" : names) + ")");
+      }
+      const toml::table copy = *chosen;
+      root_.erase("presets");
+      merge_into(root_, copy);
+    } else {
+      root_.erase("presets");
+    }
+  } else if (!preset.empty()) {
+    throw CaseError(file_ + ": --preset " + preset + ": the case has no [presets] table");
   }
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');

@@ -68,8 +68,12 @@ class Section {
 
 class CaseReader {
  public:
-  // Parses the file; throws CaseError with the line and column of a syntax error.
-  explicit CaseReader(const std::string& path, const std::vector<std::string>& overrides = {});
+  // Parses the file; throws CaseError with the line and column of a syntax error. A non-empty
+  // preset merges the file's [presets.NAME] table into the case first (its keys as if they were
+  // written in their sections), then the --set overrides; the [presets] table itself is not part
+  // of the case.
+  explicit CaseReader(const std::string& path, const std::vector<std::string>& overrides = {},
+                      const std::string& preset = "");
   // The section (possibly absent); keys read through it are marked used.
   Section& section(const std::string& name);
   void check_unused();

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -47,6 +46,10 @@ struct TwoPhaseParams {
   double les_constant = 0.07;  // Vreman c, or Smagorinsky C_s
   bool capillary_start = true;  // add the pressure that balances the initial surface-tension force
   bool transport_phase = true;  // false: phi stays as initialised (one fluid, phi = 1, with a body)
+  // [body] inside = "outside": a body's forced cells take the harmonic extension of the fluid's phi
+  // around it as their density's phase (TwoPhase::extend_density_into_body), not the phase their
+  // populations carry.
+  bool body_density_from_outside = false;
   // Least tau - 1/2 in the fluid cells next to a no-slip or moving wall (the floor of lbm/wall_floor.hpp).
   double wall_tau_floor = lbm::kWallTauFloor;
 
@@ -401,10 +404,13 @@ class TwoPhase {
       };
       const std::size_t N = block_.padded_cells();
       update_density_phase();
-      if (solid_->sets_pressure) {  // one-fluid cases (lbm/solid.hpp): phi = 1, so phi_rho never differs
-        if (separate_density_) throw std::logic_error("a body's p* targets with a separate density phase field");
-        run(iface, lbm::DirectForcing<true>{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(), N,
-                                            solid_->pressure.data(), solid_->pressure_weight.data()});
+      if (solid_->sets_pressure) {  // lbm/solid.hpp: the targets are P = p* rho; the kernel sets p*
+        for (std::size_t n : solid_->cells)
+          if (solid_->pressure_weight[n] != 0) solid_->pressure[n] /= density_at(n);
+        const lbm::DirectForcing<true> df{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(), N,
+                                          solid_->pressure.data(), solid_->pressure_weight.data()};
+        if (separate_density_) run(interface_policy<true>(), df);
+        else run(iface, df);
       } else {
         const lbm::DirectForcing<false> df{solid_->fraction.data(), solid_->velocity.data(), solid_->force.data(), N};
         if (separate_density_) run(interface_policy<true>(), df);
@@ -419,9 +425,39 @@ class TwoPhase {
   }
 
   // phi_rho for the next hydrodynamic step and density_at: filled only where it differs from phi.
+  // With a transported phase and a body, the body's forced cells take the harmonic extension of the
+  // fluid's phi around them (extend_density_into_body): the density inside a body follows the fluid
+  // outside it, smoothly, not the phase its populations carry through the body.
   void update_density_phase() {
-    separate_density_ = phase_.density_phase_differs();
-    if (separate_density_) phase_.phi_for_density(phi_rho_);
+    forced_.clear();
+    if (solid_ && params_.transport_phase && params_.body_density_from_outside)
+      for (std::size_t n : solid_->cells)
+        if (solid_->fraction[n] != 0) forced_.push_back(n);
+    separate_density_ = !forced_.empty() || phase_.density_phase_differs();
+    if (!separate_density_) return;
+    phase_.phi_for_density(phi_rho_);
+    extend_density_into_body();
+  }
+
+  // Why: p = p* rho c_s^2 with p* continuous into the body, so the density of the cells inside sets
+  // the pressure the load feels there. The phase the populations carry through a body stays with it:
+  // a dolphin leaving the water carries its water into the air. And the probes' phi (allen_cahn.hpp,
+  // phi_for_density) jumps from water to air between neighbouring cells of a body lying in the
+  // surface, where p* = P / rho then jumps by up to the density ratio and the forcing's reaction,
+  // each cell's unit-density momentum weighed by its own rho, stops being internal: a rigid dolphin
+  // lying in the surface was thrown out of the water at 11 m/s (rigid_exit, measured). The harmonic
+  // extension is as smooth as the body allows. A hydrophobic body's surface cells keep the smaller of
+  // that and their wetting value (the lighter-than-water surface cells the sphere entry's
+  // pinch-off rests on, docs/bodies.md).
+  void extend_density_into_body() {
+    if (forced_.empty()) return;
+    hydrophobic_.clear();
+    for (const lbm::SolidSurfaceCell& c : solid_->surface)
+      if (c.cos_theta < 0 && solid_->fraction[c.cell] != 0) hydrophobic_.emplace_back(c.cell, phi_rho_[c.cell]);
+    const std::array<std::ptrdiff_t, 3> o{1, block_.offset({0, 1, 0}), block_.offset({0, 0, 1})};
+    const double* phi = phase_.phi().data();
+    lbm::harmonic_fill(forced_, solid_->fraction.data(), o, [&](std::size_t m) { return phi[m]; }, phi_rho_.data());
+    for (const auto& [n, w] : hydrophobic_) phi_rho_[n] = std::min(phi_rho_[n], w);
   }
 
   // Ghost velocities for the LES gradient: u_g = m u_src + o per component. Periodic: the image;
@@ -475,6 +511,8 @@ class TwoPhase {
   std::vector<std::size_t> wall_cells_;  // lbm/wall_floor.hpp: the cells next to a wall, increasing; none unless two walls meet
   std::vector<double> phi_rho_;  // with a body: phi_for_density (PhaseFieldInterfaceT), if separate_density_
   bool separate_density_ = false;  // phi_rho_ differs from phi (update_density_phase)
+  std::vector<std::size_t> forced_;  // a body's forced cells (update_density_phase)
+  std::vector<std::pair<std::size_t, double>> hydrophobic_;  // a hydrophobic body's surface cells and their phi_rho
   std::vector<VelocityGhost> velocity_ghosts_;
   std::array<std::ptrdiff_t, 27> off27_;  // D3Q27 neighbour offsets of the interface stencils
   double sigma_factor_;

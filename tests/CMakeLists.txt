@@ -5,6 +5,7 @@ add_executable(leap_tests
   test_capillary_pressure.cpp
   test_case_file.cpp
   test_collision.cpp
+  test_compare.cpp
   test_coupling.cpp
   test_descriptors.cpp
   test_interface_diagnostics.cpp

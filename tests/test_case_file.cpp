@@ -256,3 +256,34 @@ TEST(SummaryJson, NonFiniteNumbersAreWrittenAsNull) {
   EXPECT_EQ(s.find("nan"), std::string::npos) << s;
   EXPECT_EQ(s.find("inf"), std::string::npos) << s;
 }
+
+// [presets.NAME]: --preset merges its keys over the case before --set; an unknown preset names the
+// ones the case has; without --preset the table is ignored.
+TEST(CaseFile, PresetsApplyTheirKeysBeforeSet) {
+  const std::string text = std::string(kValid) + "[presets.fine]\ndomain.dx = 0.0005\ntime.end_time = 2.0\n[presets.plain]\n";
+  const fs::path dir = write_case("presets", text);
+  EXPECT_DOUBLE_EQ(read_case(dir).dx, 0.001);
+  const CaseSpec fine = read_case(dir, {}, "fine");
+  EXPECT_DOUBLE_EQ(fine.dx, 0.0005);
+  EXPECT_DOUBLE_EQ(fine.end_time, 2.0);
+  EXPECT_DOUBLE_EQ(read_case(dir, {"time.end_time=3.0"}, "fine").end_time, 3.0);  // --set after the preset
+  EXPECT_DOUBLE_EQ(read_case(dir, {}, "plain").dx, 0.001);
+  std::string e;
+  try {
+    read_case(dir, {}, "coarse");
+  } catch (const CaseError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("--preset coarse"), std::string::npos) << e;
+  EXPECT_NE(e.find("fine, plain"), std::string::npos) << e;
+  const std::string bad = error_of("preset_key", std::string(kValid) + "[presets.fine]\ndomain.dxx = 0.0005\n");
+  EXPECT_EQ(bad, "");  // not applied without --preset
+  std::string e2;
+  try {
+    read_case(write_case("preset_key2", std::string(kValid) + "[presets.fine]\ndomain.dxx = 0.0005\n"), {}, "fine");
+  } catch (const CaseError& x) {
+    e2 = x.what();
+  }
+  EXPECT_NE(e2.find("[domain] dxx"), std::string::npos) << e2;
+  EXPECT_NE(e2.find("unknown key"), std::string::npos) << e2;
+}

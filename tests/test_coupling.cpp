@@ -200,28 +200,88 @@ TEST(Coupling, InsideMomentumOfAUniformFlow) {
   EXPECT_LT(in.angular.norm(), 1e-10);
 }
 
-// The free-slip load is the surface pressure alone, -sum p n dA over the outer surface cells with
-// the common area of the divergence theorem; in a hydrostatic fluid that is the buoyancy, -rho V g
-// (Archimedes). Measured at R = 8 cells, p = 0 at the centre: +0.35%, sideways 0.8% of it. (The
-// normals' sum n dA over those cells is not zero, about 1.3% of the area here, so a uniform pressure
-// level p_c adds -p_c sum n dA: with p_c = 1e-4 in lattice units the buoyancy came out +3.7%;
-// docs/bodies.md, known limits.)
+// The free-slip load is the surface pressure alone, -sum (p - p_mean) n dA over the outer surface
+// cells with the common area of the divergence theorem; in a hydrostatic fluid that is the buoyancy,
+// -rho V g (Archimedes), whatever the pressure level. (The normals' sum n dA over those cells is
+// not zero, about 1.3% of the area here: with the pressure itself, a level of 1e-4 in lattice units
+// gave +3.7% of the buoyancy, measured.)
 TEST(Coupling, FreeSlipPressureLoadOfAHydrostaticFluidIsTheBuoyancy) {
   const double R = 8.0, rho = 1.0;
-  BodyAtRest s(std::make_shared<lb::Sphere>(R), Vec3(20.3, 19.8, 20.1));
-  const Vec3 g(0, -1e-5, 0);
-  lb::CouplingOptions o;
-  o.free_slip = true;
-  o.gravity_lattice = {g[0], g[1], g[2]};
-  KnownFluid fluid(s.grid.block, rho, -rho * g.dot(Vec3(20.3, 19.8, 20.1)), g, Vec3::Zero());  // p = 0 at the centre
-  lb::Coupling c(*s.body, s.grid, o, fluid);
-  c.place(fluid);
-  const lb::Loads L = c.load(fluid);
-  const double buoyancy = -rho * 4.0 / 3.0 * M_PI * R * R * R * g[1];
-  if (getenv("LEAP_PRINT"))
-    std::printf("free-slip load (%.4e, %.4e, %.4e) against %.4e (%+.3f%%)\n", L.force[0], L.force[1], L.force[2], buoyancy,
-                100 * (L.force[1] / buoyancy - 1));
-  EXPECT_NEAR(L.force[1] / buoyancy, 1.0, 0.01);
-  EXPECT_LT(std::abs(L.force[0]), 0.01 * buoyancy);
-  EXPECT_LT(std::abs(L.force[2]), 0.01 * buoyancy);
+  for (const double level : {0.0, 1e-4, 1e-2}) {
+    BodyAtRest s(std::make_shared<lb::Sphere>(R), Vec3(20.3, 19.8, 20.1));
+    const Vec3 g(0, -1e-5, 0);
+    lb::CouplingOptions o;
+    o.free_slip = true;
+    o.gravity_lattice = {g[0], g[1], g[2]};
+    KnownFluid fluid(s.grid.block, rho, level - rho * g.dot(Vec3(20.3, 19.8, 20.1)), g, Vec3::Zero());  // p = level at the centre
+    lb::Coupling c(*s.body, s.grid, o, fluid);
+    c.place(fluid);
+    const lb::Loads L = c.load(fluid);
+    const double buoyancy = -rho * 4.0 / 3.0 * M_PI * R * R * R * g[1];
+    if (getenv("LEAP_PRINT"))
+      std::printf("level %g: free-slip load (%.4e, %.4e, %.4e) against %.4e (%+.3f%%)\n", level, L.force[0], L.force[1],
+                  L.force[2], buoyancy, 100 * (L.force[1] / buoyancy - 1));
+    EXPECT_NEAR(L.force[1] / buoyancy, 1.0, 0.01) << level;
+    EXPECT_LT(std::abs(L.force[0]), 0.01 * buoyancy) << level;
+    EXPECT_LT(std::abs(L.force[2]), 0.01 * buoyancy) << level;
+  }
+}
+
+// The load's inside change without the content's (coupling.hpp): over two maps with cells in both,
+// joining and leaving, the cells in both count (B rho)^{n+1} (j^{n+1} - j^n), the exchanged ones one
+// density, the mean of theirs. Uniform density: exactly the plain difference of the sums.
+TEST(Coupling, InsideChangeLeavesOutTheContent) {
+  const auto fluid_at = [](std::vector<std::size_t> cells, std::vector<double> rho, std::vector<double> jx) {
+    lb::InsideFluid f;
+    f.cells = cells;
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      f.forced_density.push_back(rho[k]);
+      f.j.insert(f.j.end(), {jx[k], 0.0, 0.0});
+      f.arm_cross_j.insert(f.arm_cross_j.end(), {0.0, 0.0, jx[k]});
+      f.momentum[0] += rho[k] * jx[k];
+      f.angular[2] += rho[k] * jx[k];
+    }
+    return f;
+  };
+  // Uniform density 2: cells 1, 2 in both, 0 leaves, 3 joins.
+  const lb::InsideFluid a = fluid_at({0, 1, 2}, {2, 2, 2}, {0.1, 0.2, 0.3});
+  const lb::InsideFluid b = fluid_at({1, 2, 3}, {2, 2, 2}, {0.25, 0.3, 0.4});
+  const auto [dP, dL] = lb::inside_change(a, b);
+  EXPECT_NEAR(dP[0], (b.momentum - a.momentum)[0], 1e-15);
+  EXPECT_NEAR(dL[2], (b.angular - a.angular)[2], 1e-15);
+  // A body leaving water for air at a steady velocity: the inside's density falls from 1 to 0.001
+  // in the cells it keeps, water leaves at the back, air joins at the front; j is the body's 0.05.
+  const lb::InsideFluid w = fluid_at({0, 1, 2}, {1, 1, 1}, {0.05, 0.05, 0.05});
+  const lb::InsideFluid o = fluid_at({1, 2, 3}, {0.001, 0.001, 0.001}, {0.05, 0.05, 0.05});
+  const auto [dP2, dL2] = lb::inside_change(w, o);
+  EXPECT_NEAR(dP2[0], 0.0, 1e-15);  // the velocity did not change: no force
+  EXPECT_NEAR((o.momentum - w.momentum)[0], 0.001 * 0.15 - 0.15, 1e-15);  // the plain difference: -0.14985
+  // A change of velocity in the kept cells counts with their new density: 0.001 * 2 * 0.01.
+  const lb::InsideFluid o2 = fluid_at({1, 2, 3}, {0.001, 0.001, 0.001}, {0.06, 0.06, 0.05});
+  EXPECT_NEAR(lb::inside_change(w, o2).first[0], 2e-5, 1e-18);
+}
+
+// The harmonic extension into a body's forced cells (two-phase [body] inside = "outside") continues
+// a linear field exactly: a 5^3 block of forced cells inside a 9^3 box with f = 3 + 2x - y + 0.5z
+// around it. (What the pressure and the density inside follow: a hydrostatic P is linear.)
+TEST(Coupling, HarmonicFillContinuesALinearField) {
+  const int n = 9;
+  std::vector<double> fraction(n * n * n, 0.0), x(n * n * n, -7.0);
+  std::vector<std::size_t> cells;
+  const auto idx = [&](int i, int j, int k) { return std::size_t(i + n * (j + n * k)); };
+  const auto f = [&](std::size_t m) {
+    const double i = double(m % n), j = double((m / n) % n), k = double(m / (n * n));
+    return 3 + 2 * i - j + 0.5 * k;
+  };
+  for (int k = 2; k < 7; ++k)
+    for (int j = 2; j < 7; ++j)
+      for (int i = 2; i < 7; ++i) {
+        fraction[idx(i, j, k)] = 1;
+        cells.push_back(idx(i, j, k));
+      }
+  leap::lbm::harmonic_fill(cells, fraction.data(), {1, n, n * n}, f, x.data(), 1e-12);
+  double worst = 0;
+  for (std::size_t m : cells) worst = std::max(worst, std::abs(x[m] - f(m)));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_EQ(x[idx(0, 0, 0)], -7.0);  // outside the cells: untouched
 }

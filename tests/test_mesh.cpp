@@ -382,3 +382,17 @@ TEST(Mesh, StlAndObjReadersAgreeAndNameTheLineOfAnError) {
   // A closed, oriented surface that encloses nothing: one triangle, twice, with opposite normals.
   refused(write("pillow.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"), "encloses no volume");
 }
+
+// The support function max_x d . x (body.csv's low_m and high_m): exact for the analytic shapes and
+// a mesh's vertices; the default from the bounds is an upper bound.
+TEST(Shapes, SupportFunctions) {
+  const Vec3 d = Vec3(1.0, -2.0, 0.5);
+  EXPECT_NEAR(lb::Sphere(0.3).support(d), 0.3 * std::sqrt(5.25), 1e-15);
+  EXPECT_NEAR(lb::Box(Vec3(1.0, 0.5, 0.25)).support(d), 1.0 + 1.0 + 0.125, 1e-15);
+  EXPECT_NEAR(lb::Ellipsoid(Vec3(1.0, 0.5, 0.25)).support(d), std::sqrt(2.015625), 1e-15);
+  EXPECT_NEAR(lb::Cylinder(0.5, 2.0).support(d), 0.5 * std::sqrt(5.0) + 2.0 * 0.5, 1e-15);
+  const lb::MeshShape box(lb::load_mesh(kMeshes / "box_2x1x0.5.stl"), "box");
+  EXPECT_NEAR(box.support(Vec3(0, 1, 0)), 0.5, 1e-12);  // the box [1, 3] x [-0.5, 0.5] x [0, 0.5]
+  EXPECT_NEAR(box.support(Vec3(-1, 0, 0)), -1.0, 1e-12);
+  EXPECT_NEAR(box.support(Vec3(1, 1, 1)), 3.0 + 0.5 + 0.5, 1e-12);
+}

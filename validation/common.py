@@ -56,10 +56,10 @@ def toml_value(v):
     return repr(v)
 
 
-def run_leap(leap, case_dir, out_name, overrides=None, steps=None, until=None):
+def run_leap(leap, case_dir, out_name, overrides=None, steps=None, until=None, preset=None):
     """Runs `leap run` on a case directory into build/validation/<out_name>; returns (out_dir, summary).
 
-    overrides: {"section.key": python value}; with --precision, lattice.precision too unless set there, and
+    overrides: {"section.key": python value}; preset: the case's [presets.NAME]; with --precision, lattice.precision too unless set there, and
     the run goes to build/validation/<precision>/<out_name>. Raises RuntimeError on a non-zero exit (2 bad
     input, 3 blow-up); on exit 2 it first prints REFUSED and leap's last line.
     """
@@ -67,7 +67,7 @@ def run_leap(leap, case_dir, out_name, overrides=None, steps=None, until=None):
     if PRECISION:
         overrides.setdefault("lattice.precision", PRECISION)
     out_dir = os.path.join(RUNS_DIR, out_name)
-    cmd = [leap, "run", case_dir, "-o", out_dir]
+    cmd = [leap, "run", case_dir, "-o", out_dir] + (["--preset", preset] if preset else [])
     for k, v in overrides.items():
         cmd += ["--set", "%s=%s" % (k, toml_value(v))]
     if steps is not None:
