@@ -17,7 +17,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make pkg-config libeigen3-dev libassimp-dev libhdf5-dev hdf5-tools
   libsundials-dev libtomlplusplus-dev libcli11-dev libfmt-dev libgtest-dev
-  python3-numpy python3-matplotlib python3-h5py paraview python3-paraview)
+  python3-numpy python3-matplotlib python3-h5py paraview python3-paraview xvfb xauth)
 
 ensure_packages() {
   local missing=()

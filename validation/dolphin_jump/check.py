@@ -75,7 +75,7 @@ def main():
         for png in render(out, args.report, tag):
             res.plots.append(png)
     fig, axes = plots(runs)
-    return res.finish(fig, axes[:3])
+    return res.finish(fig, axes[:4])
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """Renders the dolphin jump like the paper's figs. 9-11: the water surface (the phase field's 0.5
 iso-surface) with the body, at the paper's times t_i = 0.6 + 0.45 (i - 1) s, i = 1..8 (the nearest
 snapshot), offscreen with ParaView's VTK.
-Usage: pvpython --force-offscreen-rendering render_snapshots.py RUN_DIR OUT_DIR [VIEW]
+Usage: pvpython render_snapshots.py RUN_DIR OUT_DIR [VIEW]   (without a display: xvfb-run -a pvpython ...;
+Debian's ParaView renders through X)
 VIEW: "side" (the default; the x-y plane, the jump from right to left as in fig. 13), "front" or
 "top". Writes OUT_DIR/snapshot_<i>_<view>.png and prints the time of each."""
 import glob
@@ -58,6 +59,8 @@ def surface_actor(path, origin, mirror_z):
     a = vtkActor()
     a.SetMapper(m)
     a.GetProperty().SetColor(0.35, 0.6, 0.9)
+    a.GetProperty().SetAmbient(0.35)
+    a.GetProperty().SetDiffuse(0.65)
     a.GetProperty().SetOpacity(0.85)
     return a
 
@@ -68,8 +71,6 @@ def body_actor(path, mirror_z):
             return None
         v = f["body_vertices"][()]
         t = f["body_triangles"][()].astype(np.int64)
-    if mirror_z:  # the body is whole in the output (its mesh is not cut by the symmetry plane)
-        pass
     pts = vtkPoints()
     pts.SetData(numpy_to_vtk(np.ascontiguousarray(v), deep=True))
     cells = vtkCellArray()
@@ -104,6 +105,7 @@ def main():
         t, path = min(snaps, key=lambda x: abs(x[0] - want))
         ren = vtkRenderer()
         ren.SetBackground(1, 1, 1)
+        ren.TwoSidedLightingOn()
         ren.AddActor(surface_actor(path, origin, mirror_z))
         b = body_actor(path, mirror_z)
         if b:
@@ -116,7 +118,7 @@ def main():
         elif view == "top":
             cam.SetPosition(focus[0], focus[1] + 18, focus[2] + 0.01)
         else:
-            cam.SetPosition(focus[0] + 2, focus[1] + 3, focus[2] + 18)
+            cam.SetPosition(focus[0] + 2, focus[1] + 6, focus[2] + 18)
         cam.SetViewUp(0, 1, 0) if view != "top" else cam.SetViewUp(-1, 0, 0)
         cam.SetViewAngle(40)
         win = vtkRenderWindow()

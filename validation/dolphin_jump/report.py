@@ -31,13 +31,18 @@ def render(out, report, tag):
         print("  pvpython not found: no snapshots")
         return []
     d = os.path.join(report, "dolphin_jump_snapshots_" + tag)
-    subprocess.run([pv, "--force-offscreen-rendering", os.path.join(CASE, "render_snapshots.py"), out, d], check=False)
+    # Debian's ParaView renders through X: without a display, in a virtual one (xvfb-run).
+    xvfb = [] if os.environ.get("DISPLAY") else (["xvfb-run", "-a"] if shutil.which("xvfb-run") else None)
+    if xvfb is None:
+        print("  no display and no xvfb-run: no snapshots")
+        return []
+    subprocess.run(xvfb + [pv, os.path.join(CASE, "render_snapshots.py"), out, d], check=False)
     return sorted(os.path.join(os.path.basename(d), f) for f in os.listdir(d)) if os.path.isdir(d) else []
 
 
 def plots(runs):
-    fig, axs = common.new_figure(4, width=4.5)
-    ax_y, ax_pq, ax_v, ax_tr = axs
+    fig, axs = common.new_figure(5, width=4.5)
+    ax_y, ax_pq, ax_v, ax_f, ax_tr = axs
     for label, out, s in runs:
         b = common.read_csv_table(os.path.join(out, "body.csv"))
         t = b["time_s"]
@@ -47,6 +52,8 @@ def plots(runs):
             ax_pq.plot(t, b["q"], "--", label="q " + label)
         ax_v.plot(t, b["vx_m_s"], label="u_G " + label)
         ax_v.plot(t, b["vy_m_s"], label="v_G " + label)
+        ax_f.plot(t, b["fx_N"], lw=0.6, label="F_x " + label)
+        ax_f.plot(t, b["fy_N"], lw=0.6, label="F_y " + label)
         ax_tr.plot(b["x_m"], b["y_m"], label=label)
         j = s.get("jump", {})
         for k, style in (("time_at_surface_s", ":"), ("time_at_tI_plus_s", "--"), ("time_at_tI_minus_s", "-.")):
@@ -65,10 +72,11 @@ def plots(runs):
     ax_y.set(xlabel="t (s)", ylabel="y_G (m)", title="y_G; events t_surface, t_I+, t_I-")
     ax_pq.set(xlabel="t (s)", ylabel="-", title="p and q (32)-(34)")
     ax_v.set(xlabel="t (s)", ylabel="m/s", title="velocity of the centre of mass")
+    ax_f.set(xlabel="t (s)", ylabel="N", title="hydrodynamic force (mean over each row)")
     ax_tr.axhline(Y_I, color="tab:blue", lw=0.6)
     ax_tr.set(xlabel="x (m)", ylabel="y (m)", title="trajectory and (35) from y_I, +0.6, +0.8 m", aspect="equal",
               ylim=(-3, 9))
-    return fig, (ax_y, ax_pq, ax_v, ax_tr)
+    return fig, (ax_y, ax_pq, ax_v, ax_f, ax_tr)
 
 
 
@@ -82,7 +90,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     s = common.read_summary(a.run)
     fig, axes = plots([("LEAP", a.run, s)])
-    for ax in axes[:3]:
+    for ax in axes[:4]:
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "dolphin_jump.png"), dpi=110, bbox_inches="tight")
