@@ -30,7 +30,8 @@
 // moving body newly covers receives the forcing rho (u_s - u) once, and M^{n+1} - M^n must count all
 // of it. Measured with V in M: a sphere entering water at 2.17 m/s was braked about four times too
 // hard.
-// The content of the body does not push it. M^{n+1} - M^n is taken as
+// With [body] inside = "outside" (CouplingOptions::content_free) the content of the body does not
+// push it. M^{n+1} - M^n is taken as
 //   sum over the cells in both maps of (B rho)^{n+1} (j^{n+1} - j^n)
 //   + rho_x (sum over the cells joining the map of B j^{n+1} - sum over those leaving it of B j^n),
 // rho_x the mean density of the joining and leaving cells: the change of the inside fluid's velocity,
@@ -41,7 +42,8 @@
 // not rho u, so the inside obeys rho Du/Dt = forces, and the load needs sum rho Du/Dt. The joining
 // cells at the front and the leaving cells at the back (air and water, for a body leaving the
 // water) take one density, because that exchange is the body's motion through its own volume, not
-// a flux of mass. @@MEASURE@@
+// a flux of mass. This term was measured only together with the rest of "outside" (docs/bodies.md,
+// "The inside of a body"; rigid_exit); with "transported" the load takes the plain difference.
 //
 // A free-slip body: the ghost cells take the body's velocity only for the normal component and their
 // probe's tangential velocity, so the fluid slides along the surface. Its load is the surface
