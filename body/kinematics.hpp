@@ -18,6 +18,7 @@
 // load read the velocity through ImmersedBody::velocity_at whatever the deformation does.
 #include <memory>
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -38,6 +39,13 @@ struct Placement {
   Vec3 c0 = Vec3::Zero();
   Vec3 to_body(const Vec3& world) const { return q.conjugate() * (world - x) + c0; }
 };
+
+// The paper's theta_z (sec. 3) of an orientation q: the head, along the body frame's -x axis, above
+// the horizontal, towards -x (degrees; [body] theta_z sets q from it).
+inline double paper_theta_z_deg(const Eigen::Quaterniond& q) {
+  const Mat3 R = q.toRotationMatrix();
+  return std::atan2(-R(1, 0), R(0, 0)) * 180.0 / M_PI + 0.0;
+}
 
 // The rigid part of the material velocity: U + Omega x (p - x_G), world frame, m/s.
 struct RigidMotion {
@@ -94,12 +102,7 @@ class Kinematics {
   // for an analytic shape.
   virtual const TriangleMesh* surface_mesh() const { return nullptr; }
   // max over the body of d . s (body frame; Shape::support): default from bounds().
-  virtual double support(const Vec3& d) const {
-    const Aabb b = bounds();
-    double s = 0;
-    for (int a = 0; a < 3; ++a) s += std::max(d[a] * b.lo[a], d[a] * b.hi[a]);
-    return s;
-  }
+  virtual double support(const Vec3& d) const { return bounds().support(d); }
   virtual std::string describe() const = 0;
   // Called once when the body is built, after the case file's degrees of freedom are set: a
   // kinematics may prescribe rigid degrees of freedom (functions of time) and register event actions.

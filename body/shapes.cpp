@@ -36,12 +36,7 @@ MassProperties Sphere::mass_properties() const {
   return m;
 }
 
-double Shape::support(const Vec3& d) const {
-  const Aabb b = bounds();
-  double s = 0;
-  for (int a = 0; a < 3; ++a) s += std::max(d[a] * b.lo[a], d[a] * b.hi[a]);
-  return s;
-}
+double Shape::support(const Vec3& d) const { return bounds().support(d); }
 
 Aabb Sphere::bounds() const { return {Vec3::Constant(-r_), Vec3::Constant(r_)}; }
 double Sphere::support(const Vec3& d) const { return r_ * d.norm(); }

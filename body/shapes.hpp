@@ -4,6 +4,7 @@
 // coordinates of its file (times the scale), so its centroid is wherever the file puts it.
 // DESIGN 4: the signed distance is exact for the analytic shapes (the ellipsoid's by the root of
 // the closest-point equation) and the closest-triangle distance for meshes (mesh.hpp).
+#include <algorithm>
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
@@ -25,6 +26,12 @@ struct Aabb {
   }
   // Distance from p to the box (0 inside).
   double distance(const Vec3& p) const { return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm(); }
+  // max over the box of d . x: an upper bound of any shape's support function inside it.
+  double support(const Vec3& d) const {
+    double s = 0;
+    for (int a = 0; a < 3; ++a) s += std::max(d[a] * lo[a], d[a] * hi[a]);
+    return s;
+  }
 };
 
 // Volume, centroid and inertia tensor about the centroid, at unit density (kg/m^3 = 1), in the

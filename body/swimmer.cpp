@@ -264,9 +264,7 @@ std::vector<std::pair<std::string, double>> Swimmer::series(const Placement& whe
   if (const auto w = law_->weights(t_)) out = {{"p", (*w)[0]}, {"q", (*w)[1]}, {"q_kappa_bar_1_m", (*w)[2]}};
   const Vec3 tail = where.x + where.q * (position_of(Vec3(length_, 0, 0)) - where.c0);
   out.insert(out.end(), {{"tail_x_m", tail.x()}, {"tail_y_m", tail.y()}, {"tail_z_m", tail.z()}});
-  // The paper's theta_z: the head (along -x of the body frame) above the horizontal, towards -x.
-  const Mat3 R = where.q.toRotationMatrix();
-  out.emplace_back("theta_z_deg", std::atan2(-R(1, 0), R(0, 0)) * 180.0 / M_PI + 0.0);
+  out.emplace_back("theta_z_deg", paper_theta_z_deg(where.q));
   return out;
 }
 

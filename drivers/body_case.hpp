@@ -47,9 +47,8 @@ class BodyOutput {
       : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {
     if (spec.jump_surface) {
       const auto& q = spec.orientation;  // [w, x, y, z]
-      const Eigen::Quaterniond r(q[0], q[1], q[2], q[3]);
-      const body::Mat3 R = r.toRotationMatrix();
-      jump_.emplace(*spec.jump_surface, 0.8, gravity, spec.velocity[1], std::atan2(-R(1, 0), R(0, 0)) * 180.0 / M_PI);
+      jump_.emplace(*spec.jump_surface, 0.8, gravity, spec.velocity[1],
+                    body::paper_theta_z_deg(Eigen::Quaterniond(q[0], q[1], q[2], q[3])));
     }
   }
   // After each step of a swimmer with the paper's schedule: the jump's figures (jump.hpp).

@@ -9,14 +9,6 @@
 
 namespace leap::drivers {
 
-namespace {
-// The paper's theta_z: the head (along -x of the body frame) above the horizontal, towards -x.
-double theta_z_deg(const Eigen::Quaterniond& q) {
-  const body::Mat3 R = q.toRotationMatrix();
-  return std::atan2(-R(1, 0), R(0, 0)) * 180.0 / M_PI;
-}
-}  // namespace
-
 void JumpTracker::step(double t, double dt, const body::Coupling& coupling, const body::Loads& loads,
                        const std::vector<body::EventHit>& hits) {
   const auto& d = coupling.body().dynamics();
@@ -71,7 +63,7 @@ void JumpTracker::step(double t, double dt, const body::Coupling& coupling, cons
     }
   }
   if (t_down_ >= 0) {
-    theta_sum_ += theta_z_deg(d.state().q) * dt;
+    theta_sum_ += body::paper_theta_z_deg(d.state().q) * dt;
     theta_time_ += dt;
   }
   last_above_ = out;
