@@ -13,7 +13,6 @@ void JumpTracker::step(double t, double dt, const body::Coupling& coupling, cons
                        const std::vector<body::EventHit>& hits) {
   const auto& d = coupling.body().dynamics();
   const body::Vec3 x = d.state().x, v = d.velocity();
-  started_ = true;
   for (const body::EventHit& h : hits) {
     const body::Vec3 vh = h.state.P / d.mass();
     if (h.name == body::PaperSchedule::kUp && t_up_ < 0) {
@@ -66,7 +65,6 @@ void JumpTracker::step(double t, double dt, const body::Coupling& coupling, cons
     theta_sum_ += body::paper_theta_z_deg(d.state().q) * dt;
     theta_time_ += dt;
   }
-  last_above_ = out;
 }
 
 std::string JumpTracker::summary() const {
@@ -104,21 +102,18 @@ std::string JumpTracker::summary() const {
 }
 
 void JumpTracker::state(lbm::StateArchive& a) {
-  double flags[3] = {started_ ? 1.0 : 0.0, was_out_ ? 1.0 : 0.0, last_above_ ? 1.0 : 0.0};
-  double v[33] = {v_initial_, theta_initial_, t_surface_, t_up_, t_down_, t_fit_, v_up_, x_cross_up_, x_cross_down_,
-                  t_cross_down_, apex_, out_time_, partly_time_, air_impulse_, air_time_, fit_x_, fit_y_, fit_vx_, fit_vy_,
-                  fit_z_, fit_vz_, max_dev_, t_max_dev_, t_reentry_, theta_sum_, theta_time_, flags[0], flags[1], flags[2],
-                  0, 0, 0, 0};
-  a.array("jump_tracker", v, 33);
+  double* const fields[] = {&v_initial_, &theta_initial_, &t_surface_, &t_up_, &t_down_, &t_fit_, &v_up_, &x_cross_up_,
+                            &x_cross_down_, &t_cross_down_, &apex_, &out_time_, &partly_time_, &air_impulse_, &air_time_,
+                            &fit_x_, &fit_y_, &fit_vx_, &fit_vy_, &fit_z_, &fit_vz_, &max_dev_, &t_max_dev_, &t_reentry_,
+                            &theta_sum_, &theta_time_};
+  constexpr std::size_t n = sizeof(fields) / sizeof(fields[0]);
+  double v[n + 1];
+  for (std::size_t k = 0; k < n; ++k) v[k] = *fields[k];
+  v[n] = was_out_ ? 1.0 : 0.0;
+  a.array("jump_tracker", v, n + 1);
   if (!a.restoring()) return;
-  double* p = v;
-  for (double* r : {&v_initial_, &theta_initial_, &t_surface_, &t_up_, &t_down_, &t_fit_, &v_up_, &x_cross_up_, &x_cross_down_,
-                    &t_cross_down_, &apex_, &out_time_, &partly_time_, &air_impulse_, &air_time_, &fit_x_, &fit_y_, &fit_vx_,
-                    &fit_vy_, &fit_z_, &fit_vz_, &max_dev_, &t_max_dev_, &t_reentry_, &theta_sum_, &theta_time_})
-    *r = *p++;
-  started_ = *p++ != 0;
-  was_out_ = *p++ != 0;
-  last_above_ = *p++ != 0;
+  for (std::size_t k = 0; k < n; ++k) *fields[k] = v[k];
+  was_out_ = v[n] != 0;
 }
 
 }  // namespace leap::drivers
