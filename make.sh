@@ -70,11 +70,14 @@ case "$cmd" in
     cmake -S . -B build-native-check -DCMAKE_BUILD_TYPE=Release -DLEAP_NATIVE=ON -DLEAP_WERROR=ON ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-native-check -j "${LEAP_JOBS:-$(nproc)}" --target leap
     echo "make.sh: unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, warnings as errors)"
-    # shellcheck disable=SC2086
     # Only the two model instances the unit tests run (drivers/CMakeLists.txt); with all five this
-    # build took 31 of the CI's 50 minutes.
+    # build took 31 of the CI's 50 minutes. Without the four test sources that instantiate the
+    # kernels themselves (tests/CMakeLists.txt): ctest has run them above, in Release.
+    # shellcheck disable=SC2086
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DLEAP_SANITIZE=ON -DLEAP_WERROR=ON \
-      "-DLEAP_TWO_PHASE_INSTANCES=D3Q15:D3Q19:double;D3Q15:D3Q27:double" ${LEAP_CMAKE_ARGS:-} >/dev/null
+      "-DLEAP_TWO_PHASE_INSTANCES=D3Q15:D3Q19:double;D3Q15:D3Q27:double" \
+      "-DLEAP_SANITIZE_SKIP_TESTS=test_two_phase.cpp;test_determinism.cpp;test_capillary_pressure.cpp;test_les.cpp" \
+      ${LEAP_CMAKE_ARGS:-} >/dev/null
     cmake --build build-asan -j "${LEAP_JOBS:-$(nproc)}" --target leap_tests
     # Without the free eel's 1,500 fluid steps: 321 s under the sanitizers (measured), and the same
     # swimmer coupling runs there in SwimmerFluid.BentStillBodyStaysAtRest; the eel's momentum is

@@ -24,6 +24,21 @@ add_executable(leap_tests
   test_allen_cahn.cpp
   test_two_phase.cpp
   test_units.cpp)
+# The sanitizer stage of ./make.sh test leaves out the test sources named here: the ones that
+# instantiate the two-phase kernels themselves (test_two_phase, test_determinism, ...) took 14 of
+# its 27 minutes of compiling. ctest runs them in the Release build; the kernels run under the
+# sanitizers through the model instances that the other tests use.
+set(LEAP_SANITIZE_SKIP_TESTS "" CACHE STRING "Test sources left out of a LEAP_SANITIZE build")
+if(LEAP_SANITIZE)
+  get_target_property(leap_test_sources leap_tests SOURCES)
+  foreach(skipped IN LISTS LEAP_SANITIZE_SKIP_TESTS)
+    if(NOT skipped IN_LIST leap_test_sources)
+      message(FATAL_ERROR "LEAP_SANITIZE_SKIP_TESTS: ${skipped} is not a source of leap_tests")
+    endif()
+  endforeach()
+  list(REMOVE_ITEM leap_test_sources ${LEAP_SANITIZE_SKIP_TESTS})
+  set_property(TARGET leap_tests PROPERTY SOURCES ${leap_test_sources})
+endif()
 target_link_libraries(leap_tests PRIVATE leap_drivers GTest::gtest_main)
 target_compile_definitions(leap_tests PRIVATE LEAP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)

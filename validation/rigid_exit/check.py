@@ -27,9 +27,9 @@ TOL = 0.01
 SOURCE = "paper eq. (35), ballistic trajectory, fitted at the full exit"
 
 
-def exit_check(res, leap, dx, name):
+def exit_check(res, leap, dx, name, until=None):
     """One run at cell size dx: the required ballistic figure and the reported ones; returns the series."""
-    out, summary = common.run_leap(leap, CASE, "rigid_exit/" + name, {"domain.dx": dx})
+    out, summary = common.run_leap(leap, CASE, "rigid_exit/" + name, {"domain.dx": dx}, until=until)
     mass = float(summary["body"]["mass_kg"])
     b = common.read_csv_table(os.path.join(out, "body.csv"))
     t, x, y, vx, vy = b["time_s"], b["x_m"], b["y_m"], b["vx_m_s"], b["vy_m_s"]
@@ -72,7 +72,8 @@ def exit_check(res, leap, dx, name):
 def main():
     args = common.parse_args(__doc__.splitlines()[0])
     res = common.Results("rigid_exit", args.report, args.quick)
-    runs = [exit_check(res, args.leap, 0.1, "dx0.1")]
+    # The quick run ends at 1.35 s, after the re-entry (1.23 s at dx = 0.1 m).
+    runs = [exit_check(res, args.leap, 0.1, "dx0.1", until=1.35 if args.quick else None)]
     if not args.quick:
         runs.append(exit_check(res, args.leap, 0.05, "dx0.05"))
         # the no-slip wall, reported: how far it gets
