@@ -2,10 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace leap::body {
 
 namespace {
+
+// The trilinear stencil of world point x (m): cell centres at integers in cell coordinates, clamped
+// to the padded block.
+void trilinear_stencil(const Grid& g, const Vec3& x, std::array<std::size_t, 8>& source, std::array<double, 8>& weight) {
+  const lbm::Block& b = g.block;
+  const Vec3 q = (x - g.origin) / g.units.dx - Vec3::Constant(0.5);
+  const int n[3] = {b.nx, b.ny, b.nz};
+  int i0[3];
+  double f[3];
+  for (int a = 0; a < 3; ++a) {
+    const double fl = std::floor(q[a]);
+    i0[a] = int(fl);
+    f[a] = q[a] - fl;
+    if (i0[a] < -1) i0[a] = -1, f[a] = 0;
+    if (i0[a] > n[a] - 1) i0[a] = n[a] - 1, f[a] = 1;  // (n - 1, n): the ghost layer at most
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    const int dx_ = corner & 1, dy_ = (corner >> 1) & 1, dz_ = (corner >> 2) & 1;
+    source[std::size_t(corner)] = b.index(i0[0] + dx_, i0[1] + dy_, i0[2] + dz_);
+    weight[std::size_t(corner)] = (dx_ ? f[0] : 1 - f[0]) * (dy_ ? f[1] : 1 - f[1]) * (dz_ ? f[2] : 1 - f[2]);
+  }
+}
 
 // One cell of the map: B, V, u_s and, within 2 cells of the surface, its SolidSurfaceCell with the
 // probe's trilinear stencil (lbm/solid.hpp). psi: the cell centre's signed distance
@@ -41,23 +64,7 @@ void map_cell(const ImmersedBody& body, const Grid& g, int x, int y, int z, doub
   const Vec3 uw = body.velocity_at(c - psi * dx * nrm) * to_lattice;
   s.wall_velocity = {uw[0], uw[1], uw[2]};
   s.normal = {nrm[0], nrm[1], nrm[2]};
-  // Probe in cell coordinates (cell centres at integers), trilinear stencil clamped to the padded block.
-  const Vec3 q = (c + s.distance * dx * nrm - g.origin) / dx - Vec3::Constant(0.5);
-  const int n[3] = {b.nx, b.ny, b.nz};
-  int i0[3];
-  double f[3];
-  for (int a = 0; a < 3; ++a) {
-    const double fl = std::floor(q[a]);
-    i0[a] = int(fl);
-    f[a] = q[a] - fl;
-    if (i0[a] < -1) i0[a] = -1, f[a] = 0;
-    if (i0[a] > n[a] - 1) i0[a] = n[a] - 1, f[a] = 1;  // (n - 1, n): the ghost layer at most
-  }
-  for (int corner = 0; corner < 8; ++corner) {
-    const int dx_ = corner & 1, dy_ = (corner >> 1) & 1, dz_ = (corner >> 2) & 1;
-    s.source[std::size_t(corner)] = b.index(i0[0] + dx_, i0[1] + dy_, i0[2] + dz_);
-    s.weight[std::size_t(corner)] = (dx_ ? f[0] : 1 - f[0]) * (dy_ ? f[1] : 1 - f[1]) * (dz_ ? f[2] : 1 - f[2]);
-  }
+  trilinear_stencil(g, c + s.distance * dx * nrm, s.source, s.weight);
   surface.push_back(s);
 }
 
@@ -456,10 +463,90 @@ LatticeLoad Coupling::pressure_load(FluidAccess& fluid) const {
   return L;
 }
 
+// -sum (p - p_mean) n A over the body's own surface mesh (world frame), p at a probe 2 cells out
+// along each triangle's normal at its centroid (trilinear) less the hydrostatic head to the
+// centroid: exact for a linear pressure. Why the mesh and not the surface cells: the cells' common
+// area samples a fin thinner than two cells unevenly on its two sides once it lies oblique to the
+// grid; the dolphin held still in still water 4.5 m down at theta_z = 60 degrees felt (-1050, -917) N
+// and -1594 N m from the cells (its weight 3095 N; at 0 degrees (-35, +60) N), and (1, 14) N and
+// -2 N m from its mesh (dx = 0.1 m). The mesh's sum n A is zero, its areas and normals are exact,
+// and each side of a fin has its own probes. On a symmetry plane through x_G the triangles are
+// clipped to the grid's side, and a probe beyond the plane is mirrored back.
+LatticeLoad Coupling::mesh_pressure_load(const TriangleMesh& surface, FluidAccess& fluid) const {
+  fluid.prepare_read();
+  const double dx = grid_.units.dx;
+  const Vec3 xg = body_.dynamics().state().x;
+  const auto& gl = options_.gravity_lattice;
+  const Vec3 g(gl[0], gl[1], gl[2]);
+  const lbm::Block& b = grid_.block;
+  constexpr double probe_cells = 2.0;
+  struct Element {
+    Vec3 arm, normal, probe;
+    double area, p;
+  };
+  std::vector<Element> elements;
+  elements.reserve(surface.faces.size());
+  const auto add = [&](const Vec3& a, const Vec3& bv, const Vec3& c) {
+    const Vec3 cross = (bv - a).cross(c - a);
+    const double twice = cross.norm();
+    if (twice == 0) return;
+    const Vec3 centroid = (a + bv + c) / 3.0, n = cross / twice;
+    Vec3 probe = centroid + probe_cells * dx * n;
+    for (int k = 0; k < 3; ++k)
+      if (options_.mirror[std::size_t(k)] && probe[k] < xg[k]) probe[k] = 2 * xg[k] - probe[k];
+    elements.push_back({(centroid - xg) / dx, n, probe, 0.5 * twice / (dx * dx), 0.0});
+  };
+  std::vector<Vec3> poly, next;
+  for (const auto& f : surface.faces) {
+    poly = {surface.vertices[std::size_t(f[0])], surface.vertices[std::size_t(f[1])], surface.vertices[std::size_t(f[2])]};
+    for (int k = 0; k < 3 && !poly.empty(); ++k) {  // keep the part with x_k >= x_G,k (Sutherland-Hodgman)
+      if (!options_.mirror[std::size_t(k)]) continue;
+      next.clear();
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec3 &p0 = poly[i], &p1 = poly[(i + 1) % poly.size()];
+        const double d0 = p0[k] - xg[k], d1 = p1[k] - xg[k];
+        if (d0 >= 0) next.push_back(p0);
+        if ((d0 >= 0) != (d1 >= 0)) next.push_back(p0 + (d0 / (d0 - d1)) * (p1 - p0));
+      }
+      poly.swap(next);
+    }
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i) add(poly[0], poly[i], poly[i + 1]);
+  }
+  // Each element's probe on its own (reads only): in parallel; the sums below in element order.
+  const long count = long(elements.size());
+#pragma omp parallel for schedule(static) if (count > 2000)
+  for (long t = 0; t < count; ++t) {
+    Element& e = elements[std::size_t(t)];
+    std::array<std::size_t, 8> source;
+    std::array<double, 8> weight;
+    trilinear_stencil(grid_, e.probe, source, weight);
+    double P = 0, rho = 0;
+    for (int i = 0; i < 8; ++i) {
+      if (weight[std::size_t(i)] == 0) continue;
+      const std::size_t k = interior(b, source[std::size_t(i)]);
+      const double rk = fluid.density(k);
+      P += weight[std::size_t(i)] * fluid.pstar(k) * rk;
+      rho += weight[std::size_t(i)] * rk;
+    }
+    e.p = P / 3.0 - probe_cells * g.dot(e.normal) * rho;
+  }
+  double mean = 0, total = 0;
+  for (const Element& e : elements) mean += e.area * e.p, total += e.area;
+  if (total > 0) mean /= total;
+  LatticeLoad L;
+  for (const Element& e : elements) {
+    const Vec3 f = -e.area * (e.p - mean) * e.normal;
+    L.force += f;
+    L.torque += e.arm.cross(f);
+  }
+  return L;
+}
+
 Loads Coupling::load(FluidAccess& fluid) {
   LatticeLoad L;
   if (options_.free_slip) {
-    L = pressure_load(fluid);
+    const std::optional<TriangleMesh> mesh = body_.world_surface();
+    L = mesh ? mesh_pressure_load(*mesh, fluid) : pressure_load(fluid);
   } else {
     const InsideFluid after = inside_fluid(fluid);
     L = forcing_load(previous_, after);

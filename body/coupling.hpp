@@ -199,6 +199,7 @@ class Coupling {
   InsideFluid inside_fluid(FluidAccess& fluid) const;
   LatticeLoad forcing_load(const InsideFluid& before, const InsideFluid& after) const;
   LatticeLoad pressure_load(FluidAccess& fluid) const;
+  LatticeLoad mesh_pressure_load(const TriangleMesh& surface, FluidAccess& fluid) const;
   Vec3 lattice_arm(std::size_t n) const;  // r = x_cell - x_G in cells
   void harmonic_inside_pressure(FluidAccess& fluid);  // ghost_targets, two-phase cases
   // The momentum of the fluid outside the body, sum (1 - B) rho j over the interior cells, SI (kg m/s),

@@ -250,6 +250,7 @@ std::string BodyOutput::summary(const body::Coupling& coupling) const {
       .add("covered_cells", long(coupling.field().cells.size()))
       .add("symmetry_factor", coupling.mirror_factor())
       .add("events", long(events_.size()));
+  if (length_ > 0) j.add("length_m", length_);
   if (have_momentum_)
     j.add("system_momentum_first_kg_m_s", std::array<double, 3>{momentum_first_[0], momentum_first_[1], momentum_first_[2]})
         .add("system_momentum_last_kg_m_s", std::array<double, 3>{momentum_last_[0], momentum_last_[1], momentum_last_[2]});
@@ -268,12 +269,22 @@ const body::EventHit* BodyOutput::first_event() const {
   return nullptr;
 }
 
-std::string body_outside_domain(const body::ImmersedBody& b, const body::Grid& g) {
+std::string body_outside_domain(const body::ImmersedBody& b, const body::Grid& g, const std::array<bool, 3>& periodic) {
   const body::Vec3 x = b.dynamics().state().x;
   const int n[3] = {g.block.nx, g.block.ny, g.block.nz};
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(x[a]) || x[a] < g.origin[a] || x[a] > g.origin[a] + n[a] * g.units.dx)
       return fmt::format("the body's centre of mass left the domain at ({:.4g}, {:.4g}, {:.4g}) m", x[0], x[1], x[2]);
+  static const char* axis = "xyz";
+  for (int a = 0; a < 3; ++a) {
+    if (!periodic[std::size_t(a)]) continue;
+    const body::Vec3 e = body::Vec3::Unit(a);
+    const double lo = -b.world_support(-e), hi = b.world_support(e), end = g.origin[a] + n[a] * g.units.dx;
+    if (lo < g.origin[a] || hi > end)
+      return fmt::format("the body reached the periodic face {}_{} ({} from {:.4g} to {:.4g} m, the box {:.4g} to {:.4g} m): "
+                         "a body is not mapped across a periodic face; make the box longer in {} or end the run earlier",
+                         axis[a], lo < g.origin[a] ? "min" : "max", axis[a], lo, hi, g.origin[a], end, axis[a]);
+  }
   return "";
 }
 

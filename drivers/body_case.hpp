@@ -44,7 +44,8 @@ void body_initial_velocity(const CaseSpec& c, const Units& u, const body::Immers
 class BodyOutput {
  public:
   explicit BodyOutput(const BodySpec& spec, double gravity = 0)
-      : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()) {
+      : kinematics_(spec.kinematics), first_event_(spec.events.empty() ? BodyEventSpec{} : spec.events.front()),
+        length_(spec.swimmer_length) {
     if (spec.jump_surface) {
       const auto& q = spec.orientation;  // [w, x, y, z]
       jump_.emplace(*spec.jump_surface, 0.8, gravity, spec.velocity[1],
@@ -94,12 +95,13 @@ class BodyOutput {
   std::ofstream series_, events_file_;
   double mass_ = 0;  // of the events' velocities
   BodyEventSpec first_event_;
+  double length_ = 0;  // m, a generated swimmer's (summary "length_m"), 0 otherwise
 };
 
 // Tait-Bryan angles (roll, pitch, yaw) in degrees of a body-to-world rotation, as in the header.
 std::array<double, 3> tait_bryan_degrees(const Eigen::Quaterniond& q);
 
 // "" while the body's centre of mass is finite and inside the domain, else what happened.
-std::string body_outside_domain(const body::ImmersedBody& b, const body::Grid& g);
+std::string body_outside_domain(const body::ImmersedBody& b, const body::Grid& g, const std::array<bool, 3>& periodic);
 
 }  // namespace leap::drivers

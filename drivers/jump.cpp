@@ -43,7 +43,7 @@ void JumpTracker::step(double t, double dt, const body::Coupling& coupling, cons
   const bool out = low > surface_, partly = high > surface_ && !out;
   if (out) {
     out_time_ += dt;
-    air_impulse_ += loads.force.norm() * dt;
+    air_impulse_x_ += loads.force[0] * dt, air_impulse_y_ += loads.force[1] * dt, air_impulse_z_ += loads.force[2] * dt;
     air_time_ += dt;
     was_out_ = true;
   }
@@ -85,7 +85,10 @@ std::string JumpTracker::summary() const {
   opt("apex_height_m", apex_ > -1e299, apex_);
   opt("jump_length_m", t_cross_down_ >= 0, std::abs(x_cross_down_ - x_cross_up_));
   j.add("time_fully_out_s", out_time_).add("time_partly_out_s", partly_time_);
-  opt("mean_air_force_N", air_time_ > 0, air_time_ > 0 ? air_impulse_ / air_time_ : 0.0);
+  // |the mean load| while fully out, not the mean of |load|: each step's load carries one-step kicks
+  // as cells join or leave the map, whose norms add up (the demo: 91.5 N against 4.2 N).
+  opt("mean_air_force_N", air_time_ > 0,
+      air_time_ > 0 ? std::hypot(air_impulse_x_, air_impulse_y_, air_impulse_z_) / air_time_ : 0.0);
   // The ballistic check: the largest distance from (35), fitted at y_I + fit, up to the re-entry
   // (the first step after the full exit with part of the body below y_I), against the fitted
   // curve's apex above y_I.
@@ -103,9 +106,9 @@ std::string JumpTracker::summary() const {
 
 void JumpTracker::state(lbm::StateArchive& a) {
   double* const fields[] = {&v_initial_, &theta_initial_, &t_surface_, &t_up_, &t_down_, &t_fit_, &v_up_, &x_cross_up_,
-                            &x_cross_down_, &t_cross_down_, &apex_, &out_time_, &partly_time_, &air_impulse_, &air_time_,
+                            &x_cross_down_, &t_cross_down_, &apex_, &out_time_, &partly_time_, &air_impulse_x_, &air_time_,
                             &fit_x_, &fit_y_, &fit_vx_, &fit_vy_, &fit_z_, &fit_vz_, &max_dev_, &t_max_dev_, &t_reentry_,
-                            &theta_sum_, &theta_time_};
+                            &theta_sum_, &theta_time_, &air_impulse_y_, &air_impulse_z_};
   constexpr std::size_t n = sizeof(fields) / sizeof(fields[0]);
   double v[n + 1];
   for (std::size_t k = 0; k < n; ++k) v[k] = *fields[k];

@@ -31,7 +31,8 @@ class JumpTracker {
   double v_initial_, theta_initial_;
   double t_surface_ = -1, t_up_ = -1, t_down_ = -1, t_fit_ = -1, v_up_ = 0;
   double x_cross_up_ = 0, x_cross_down_ = 0, t_cross_down_ = -1;
-  double apex_ = -1e300, out_time_ = 0, partly_time_ = 0, air_impulse_ = 0, air_time_ = 0;
+  double apex_ = -1e300, out_time_ = 0, partly_time_ = 0, air_time_ = 0;
+  double air_impulse_x_ = 0, air_impulse_y_ = 0, air_impulse_z_ = 0;  // the integral of the load while fully out (N s)
   double fit_x_ = 0, fit_y_ = 0, fit_vx_ = 0, fit_vy_ = 0, fit_z_ = 0, fit_vz_ = 0;
   double max_dev_ = -1, t_max_dev_ = 0, t_reentry_ = -1;
   bool was_out_ = false;

@@ -67,6 +67,7 @@ class TwoPhaseModel final : public Model {
     }
     one_fluid_ = tp.one_fluid;
     periodic_ = std::all_of(c.faces.begin(), c.faces.end(), [](const auto& f) { return f.type == lbm::FaceType::periodic; });
+    for (std::size_t a = 0; a < 3; ++a) periodic_axes_[a] = c.faces[2 * a].type == lbm::FaceType::periodic;
     const bool gravity = c.acceleration[0] != 0 || c.acceleration[1] != 0 || c.acceleration[2] != 0;
     const bool capillary = tp.capillary_start && tp.surface_tension > 0;
     balanced_forces_ = capillary && gravity ? "F_s + rho g" : capillary ? "F_s (surface tension)" : "rho g (gravity)";
@@ -83,7 +84,7 @@ class TwoPhaseModel final : public Model {
     const auto hits = coupling_->advance(loads);       // 5. Newton-Euler over [t^n, t^n+1] (CVODE; events and their actions)
     output_->record(loads, hits, body_->dynamics().mass());
     output_->track(body_->dynamics().time(), coupling_->grid().units.dt, *coupling_, loads, hits);
-    if (failure_.empty()) failure_ = body_outside_domain(*body_, coupling_->grid());
+    if (failure_.empty()) failure_ = body_outside_domain(*body_, coupling_->grid(), periodic_axes_);
   }
   void open_outputs(const std::filesystem::path& dir, std::optional<long> after) override {
     if (output_) output_->open(dir, after);
@@ -250,6 +251,7 @@ class TwoPhaseModel final : public Model {
   std::unique_ptr<body::ImmersedBody> body_;
   std::unique_ptr<body::Coupling> coupling_;
   bool periodic_ = false;  // every face periodic
+  std::array<bool, 3> periodic_axes_{false, false, false};
   std::unique_ptr<BodyOutput> output_;
   std::string failure_;
   bool one_fluid_ = false;

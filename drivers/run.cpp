@@ -158,6 +158,16 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   Log log(out / "log.txt", restart);
   log.print(describe(c, conv));
   log.print(fmt::format("threads     {} (OpenMP)\noutput      {}\n", omp_get_max_threads(), out.string()));
+  if (!restart && std::filesystem::is_directory(out / "fields")) {
+    // A fresh run into a used directory: an earlier run's field files would stay beside this one's
+    // (the XDMF lists only this run's, a script that globs the folder would not know).
+    std::size_t removed = 0;
+    for (const auto& e : std::filesystem::directory_iterator(out / "fields")) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("fields_", 0) == 0 && e.path().extension() == ".h5") removed += std::filesystem::remove(e.path()) ? 1 : 0;
+    }
+    if (removed > 0) log.print(fmt::format("output      removed {} field files of an earlier run from {}\n", removed, (out / "fields").string()));
+  }
   const Schedule sched = make_schedule(c, u, opt.steps, opt.until);
 
   auto model = make_model(c, conv);

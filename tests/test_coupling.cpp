@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "body/coupling.hpp"
 
@@ -225,6 +227,78 @@ TEST(Coupling, FreeSlipPressureLoadOfAHydrostaticFluidIsTheBuoyancy) {
     EXPECT_LT(std::abs(L.force[0]), 0.01 * buoyancy) << level;
     EXPECT_LT(std::abs(L.force[2]), 0.01 * buoyancy) << level;
   }
+}
+
+// A closed box mesh of the given size centred at the origin, each face cut into cells x cells
+// squares of two triangles, the vertices shared.
+std::shared_ptr<const lb::Shape> box_mesh(const Vec3& size, int cells) {
+  lb::TriangleMesh m;
+  std::map<std::array<int, 3>, int> index;
+  const auto vertex = [&](std::array<int, 3> i) {
+    const auto [it, added] = index.emplace(i, int(m.vertices.size()));
+    if (added) m.vertices.push_back(Vec3(size[0] * (double(i[0]) / cells - 0.5), size[1] * (double(i[1]) / cells - 0.5),
+                                         size[2] * (double(i[2]) / cells - 0.5)));
+    return it->second;
+  };
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side <= 1; ++side) {
+      const int u = (a + 1) % 3, v = (a + 2) % 3;
+      for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j) {
+          std::array<int, 3> c00{}, c10{}, c01{}, c11{};
+          for (auto* c : {&c00, &c10, &c01, &c11}) (*c)[std::size_t(a)] = side * cells;
+          c00[std::size_t(u)] = i, c00[std::size_t(v)] = j;
+          c10 = c00, c10[std::size_t(u)] = i + 1;
+          c01 = c00, c01[std::size_t(v)] = j + 1;
+          c11 = c10, c11[std::size_t(v)] = j + 1;
+          const int p00 = vertex(c00), p10 = vertex(c10), p01 = vertex(c01), p11 = vertex(c11);
+          if (side == 1) m.faces.push_back({p00, p10, p11}), m.faces.push_back({p00, p11, p01});
+          else m.faces.push_back({p00, p11, p10}), m.faces.push_back({p00, p01, p11});
+        }
+    }
+  lb::require_closed(m, "box");
+  return std::make_shared<lb::MeshShape>(m, "box");
+}
+
+// A mesh body's free-slip load is the pressure over its own triangles: in a hydrostatic fluid it is
+// the buoyancy -rho V g (Archimedes) at any tilt and pressure level, with no side force and no
+// torque, also for a plate 1.2 cells thick lying oblique to the grid, and on a symmetry plane
+// through its centre (the half on the grid, clipped, mirrored). The force is exact for a linear
+// pressure: the centroid's value times the area is a triangle's integral, and the probe's trilinear
+// value and its hydrostatic head back to the centroid are exact too. The torque's integrand r p is
+// quadratic, so the centroid rule leaves an error of the triangles' size squared; the whole body's
+// cancels by symmetry, the clipped half's does not: with one square per face it was 0.16 B L at 60
+// degrees; with 15 (the plane cutting the middle row of triangles) 4.8e-5 B L, 1e-3 B L allowed. (The surface cells' common area,
+// which an analytic shape keeps, gave the dolphin tilted by 60 degrees a side force of a third of its
+// weight: docs/bodies.md.)
+TEST(Coupling, FreeSlipPressureLoadOfAMeshBodyIsTheBuoyancyAtAnyTilt) {
+  const Vec3 size(16.0, 1.2, 10.0);
+  const double rho = 1.0, V = size[0] * size[1] * size[2];
+  const Vec3 g(0, -1e-5, 0);
+  const double buoyancy = -rho * V * g[1];
+  for (const double tilt_deg : {0.0, 30.0, 60.0})
+    for (const double level : {0.0, 1e-2})
+      for (const bool mirror : {false, true}) {
+        const Vec3 centre(20.3, 19.8, mirror ? 0.0 : 20.1);
+        const Eigen::Quaterniond q(Eigen::AngleAxisd(tilt_deg * M_PI / 180, Vec3::UnitZ()));
+        BodyAtRest s(box_mesh(size, 15), centre, q);
+        lb::CouplingOptions o;
+        o.free_slip = true;
+        o.gravity_lattice = {g[0], g[1], g[2]};
+        o.mirror = {false, false, mirror};
+        KnownFluid fluid(s.grid.block, rho, level - rho * g.dot(centre), g, Vec3::Zero());
+        lb::Coupling c(*s.body, s.grid, o, fluid);
+        c.place(fluid);
+        const lb::Loads L = c.load(fluid);
+        if (getenv("LEAP_PRINT"))
+          std::printf("tilt %g, level %g, mirror %d: (%.6e, %.6e, %.6e) against %.6e, torque (%.3e, %.3e, %.3e)\n", tilt_deg,
+                      level, int(mirror), L.force[0], L.force[1], L.force[2], buoyancy, L.torque[0], L.torque[1], L.torque[2]);
+        const std::string what = "tilt " + std::to_string(tilt_deg) + (mirror ? ", mirrored" : "");
+        EXPECT_NEAR(L.force[1] / buoyancy, 1.0, 1e-9) << what;
+        EXPECT_LT(std::abs(L.force[0]), 1e-9 * buoyancy) << what;
+        EXPECT_LT(std::abs(L.force[2]), 1e-9 * buoyancy) << what;
+        EXPECT_LT(L.torque.norm(), (mirror ? 1e-3 : 1e-9) * buoyancy * size[0]) << what;
+      }
 }
 
 // The load's inside change without the content's (coupling.hpp): over two maps with cells in both,

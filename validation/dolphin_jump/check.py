@@ -10,7 +10,10 @@ follows the ballistic curve (35) fitted there within 2 % of the fitted apex heig
 results (paper_results.csv). Plots in the style of the paper's figs. 7, 8 and 13, and the rendered
 snapshots of figs. 9-11 (render_snapshots.py, ParaView's pvpython, offscreen).
 Quick (ctest): the demo for its first 0.3 s: the schedule's p follows (32) (0 to 1 over T = 0.2 s),
-the dolphin starts at theta_z = 60 degrees and (0, 4, 0) m/s, and rises.
+the dolphin starts at theta_z = 60 degrees and (0, 4, 0) m/s, and rises; and the dolphin held still
+and straight at theta_z = 60 degrees in still water for 0.05 s: its load is its buoyancy (Archimedes,
+rho V g = its weight at the water's density) within 2 % of the weight, with no side force beyond 1 %
+(the surface cells' load gave it (-1050, -917) N against 3095 N; the mesh's (1, 14) N: docs/bodies.md).
 """
 import os
 import sys
@@ -44,6 +47,16 @@ def main():
         rise = float(b["y_m"][-1] - b["y_m"][0])
         res.require("dolphin_jump quick: rise of y_G over 0.3 s (m)", rise, "> 0", "sec. 3.1: v0 = 4 m/s upwards",
                     rise > 0)
+        held = {"body.velocity": [0.0, 0.0, 0.0], "body.swimming.amplitude": 0.0, "output.fields": [],
+                "body.translation": ["prescribed", "prescribed", "fixed"], "body.rotation": ["fixed", "fixed", "fixed"]}
+        still, ss = common.run_leap(args.leap, CASE, "dolphin_jump/quick_still", held, until=0.05)
+        h = common.read_csv_table(os.path.join(still, "body.csv"))
+        weight = float(ss["body"]["mass_kg"]) * G
+        fx, fy = float(np.mean(h["fx_N"][1:])), float(np.mean(h["fy_N"][1:]))
+        res.require("dolphin_jump quick: still dolphin at 60 degrees, vertical load / weight", fy / weight,
+                    "1 +- 0.02", "Archimedes: rho_water V g, the body at the water's density", abs(fy / weight - 1) < 0.02)
+        res.require("dolphin_jump quick: still dolphin at 60 degrees, horizontal load / weight", fx / weight,
+                    "|.| < 0.01", "Archimedes: no horizontal force in a fluid at rest", abs(fx / weight) < 0.01)
         fig, axes = plots([("demo, 0.3 s", out, s)])
         return res.finish(fig, axes[:2])
     runs = []

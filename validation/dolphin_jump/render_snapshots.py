@@ -103,6 +103,9 @@ def main():
     mirror_z = abs(origin[2]) < 1e-12  # the half box of the symmetric case
     for i, want in enumerate(TIMES, start=1):
         t, path = min(snaps, key=lambda x: abs(x[0] - want))
+        if abs(t - want) > 0.05:  # the fields come every 0.15 s; past the run's end
+            print("snapshot %d: t_%d = %.2f s: no field within 0.05 s (nearest %.3f s), not rendered" % (i, i, want, t))
+            continue
         ren = vtkRenderer()
         ren.SetBackground(1, 1, 1)
         ren.TwoSidedLightingOn()
