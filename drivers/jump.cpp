@@ -86,7 +86,8 @@ std::string JumpTracker::summary() const {
   opt("jump_length_m", t_cross_down_ >= 0, std::abs(x_cross_down_ - x_cross_up_));
   j.add("time_fully_out_s", out_time_).add("time_partly_out_s", partly_time_);
   // |the mean load| while fully out, not the mean of |load|: each step's load carries one-step kicks
-  // as cells join or leave the map, whose norms add up (the demo: 91.5 N against 4.2 N).
+  // as cells join or leave the map, whose norms add up (the demo: 91.5 N; the mean of its rows while
+  // fully out, (12.8, 9.2) N, 15.8 N).
   opt("mean_air_force_N", air_time_ > 0,
       air_time_ > 0 ? std::hypot(air_impulse_x_, air_impulse_y_, air_impulse_z_) / air_time_ : 0.0);
   // The ballistic check: the largest distance from (35), fitted at y_I + fit, up to the re-entry
