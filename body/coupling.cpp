@@ -476,9 +476,6 @@ LatticeLoad Coupling::mesh_pressure_load(const TriangleMesh& surface, FluidAcces
   fluid.prepare_read();
   const double dx = grid_.units.dx;
   const Vec3 xg = body_.dynamics().state().x;
-  const auto& gl = options_.gravity_lattice;
-  const Vec3 g(gl[0], gl[1], gl[2]);
-  const lbm::Block& b = grid_.block;
   constexpr double probe_cells = 2.0;
   struct Element {
     Vec3 arm, normal, probe;
@@ -517,18 +514,11 @@ LatticeLoad Coupling::mesh_pressure_load(const TriangleMesh& surface, FluidAcces
 #pragma omp parallel for schedule(static) if (count > 2000)
   for (long t = 0; t < count; ++t) {
     Element& e = elements[std::size_t(t)];
-    std::array<std::size_t, 8> source;
-    std::array<double, 8> weight;
-    trilinear_stencil(grid_, e.probe, source, weight);
-    double P = 0, rho = 0;
-    for (int i = 0; i < 8; ++i) {
-      if (weight[std::size_t(i)] == 0) continue;
-      const std::size_t k = interior(b, source[std::size_t(i)]);
-      const double rk = fluid.density(k);
-      P += weight[std::size_t(i)] * fluid.pstar(k) * rk;
-      rho += weight[std::size_t(i)] * rk;
-    }
-    e.p = P / 3.0 - probe_cells * g.dot(e.normal) * rho;
+    lbm::SolidSurfaceCell probe{};
+    probe.normal = {e.normal[0], e.normal[1], e.normal[2]};
+    trilinear_stencil(grid_, e.probe, probe.source, probe.weight);
+    const ProbePressure pp = probe_pressure(probe, fluid, grid_.block, options_.gravity_lattice);
+    e.p = pp.P / 3.0 - probe_cells * pp.gn * pp.rho;
   }
   double mean = 0, total = 0;
   for (const Element& e : elements) mean += e.area * e.p, total += e.area;
