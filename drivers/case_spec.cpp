@@ -276,6 +276,7 @@ BodySpec read_body(Section& s, const CaseSpec& c) {
   read_body_motion(s, b);
   read_body_events(s, c, b);
   read_body_kinematics(s, c, b);
+  b.position_origin = s.origin("position");
   s.check_unused();
   return b;
 }
@@ -508,6 +509,32 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   c.max_lattice_velocity = g.number("max_lattice_velocity", 0.35, 0, 0.57735, true);
   r.check_unused();
   return c;
+}
+
+
+void check_body_start(const CaseSpec& c) {
+  if (!c.body) return;
+  const BodySpec& b = *c.body;
+  b.kinematics->set_time(0.0);
+  const body::Vec3 c0 = b.kinematics->mass_properties().centroid;
+  const Eigen::Quaterniond q =
+      Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]).normalized();
+  const body::Vec3 x(b.position[0], b.position[1], b.position[2]);
+  const auto support = [&](const body::Vec3& d) {  // as ImmersedBody::world_support
+    const body::Vec3 db = q.conjugate() * d;
+    return d.dot(x) + b.kinematics->support(db) - db.dot(c0);
+  };
+  static const char* axis = "xyz";
+  for (int a = 0; a < 3; ++a) {
+    if (c.faces[2 * a].type != lbm::FaceType::periodic) continue;
+    const body::Vec3 e = body::Vec3::Unit(a);
+    const double lo = -support(-e), hi = support(e), end = c.origin[a] + c.cells[a] * c.dx;
+    if (lo < c.origin[a] || hi > end)
+      throw CaseError(fmt::format("{}: [body] position: the body reaches across the periodic faces of {} at the start ({} from {:.4g} "
+                                  "to {:.4g} m, the box {:.4g} to {:.4g} m): a body is not mapped across a periodic face; move it, "
+                                  "or make the box longer in {}",
+                                  b.position_origin, axis[a], axis[a], lo, hi, c.origin[a], end, axis[a]));
+  }
 }
 
 }  // namespace leap::drivers

@@ -80,6 +80,7 @@ struct BodySpec {
   std::shared_ptr<body::Kinematics> kinematics;
   std::string mesh_note;                        // what the mesh check did (e.g. reversed faces), or ""
   double swimmer_length = 0;                    // m, shape = "dolphin" or "eel": the generated length
+  std::string position_origin;                  // "file:line" of [body] position (or "--set body.position")
   double density = 1000;                        // kg/m^3
   std::array<double, 3> position{0, 0, 0};      // m, centre of mass
   std::array<double, 4> orientation{1, 0, 0, 0};  // unit quaternion (w, x, y, z), body to world
@@ -158,5 +159,12 @@ struct CaseSpec {
 // Reads CASE_DIR/case.toml (with --set overrides) and validates it. Throws CaseError.
 CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std::string>& overrides = {},
                    const std::string& preset = "");
+
+// A run's body must start clear of the periodic faces: a body is not mapped across one (docs/bodies.md,
+// Known limits), and a run stops when its support reaches one (body_outside_domain). `leap check`
+// and `leap run` refuse it before any compute, naming [body] position. read_case does not, so that
+// tests can build bodies longer than a periodic box (a plate spanning it) for the coupling alone.
+// Throws CaseError.
+void check_body_start(const CaseSpec& c);
 
 }  // namespace leap::drivers

@@ -137,6 +137,7 @@ int check_case(const std::filesystem::path& case_dir, const std::vector<std::str
   const CaseSpec c = read_case(case_dir, overrides, preset);
   const Conversion v = derive_conversion(c);
   check_memory(c);
+  check_body_start(c);
   std::cout << describe(c, v) << "ok          " << c.file.string() << " is valid\n";
   return 0;
 }
@@ -147,6 +148,7 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   const CaseSpec c = read_case(case_dir, opt.overrides, opt.preset.value_or(""));
   const Conversion conv = derive_conversion(c);
   check_memory(c);  // before any allocation
+  check_body_start(c);
   const MemoryNeed need = memory_needed(c);
   const Units& u = conv.units;
   const std::filesystem::path out = opt.output.value_or(c.output_dir);

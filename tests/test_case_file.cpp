@@ -184,7 +184,8 @@ TEST(CaseFile, SizeMustBeWholeMultipleOfDx) {
 }
 
 TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
-  const std::string tp = replace(kValid, "[fluid]\nkinematic_viscosity = 1e-6\n",
+  const std::string slab = replace(kValid, "z_min = \"periodic\"\nz_max = \"periodic\"", "z_min = \"free_slip\"\nz_max = \"free_slip\"");
+  const std::string tp = replace(slab, "[fluid]\nkinematic_viscosity = 1e-6\n",
                                  "[fluids]\nwater = { density = 1000.0, dynamic_viscosity = 1e-3 }\n"
                                  "air = { density = 1.2, dynamic_viscosity = 1.8e-5 }\nsurface_tension = 1e-5\n") +
                          "[initial.water]\nshapes = [{ type = \"sphere\", center = [0.004, 0.004, 0.0005], radius = 0.002 }]\n";
@@ -214,14 +215,14 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   EXPECT_NE(unknown.find("colour"), std::string::npos) << unknown;
   // One fluid with a body: the case stays one fluid; the model runs it with the two-phase kernel,
   // phi = 1 (central moments only).
-  const CaseSpec one = read_case(write_case("body_one", std::string(kValid) + sphere));
+  const CaseSpec one = read_case(write_case("body_one", slab + sphere));
   EXPECT_FALSE(one.two_phase);
   EXPECT_TRUE(runs_two_phase_kernel(one));
   const CaseSpec kernel = one_fluid_as_two_phase(one);
   ASSERT_TRUE(kernel.two_phase);
   EXPECT_TRUE(kernel.two_phase->one_fluid);
   EXPECT_DOUBLE_EQ(kernel.two_phase->light_density, kernel.two_phase->heavy_density);
-  const std::string bgk = error_of("body_bgk", std::string(kValid) + "[lattice]\ncollision = \"bgk\"\n" + sphere);
+  const std::string bgk = error_of("body_bgk", slab + "[lattice]\ncollision = \"bgk\"\n" + sphere);
   EXPECT_NE(bgk.find("central-moment"), std::string::npos) << bgk;
   // A mesh that is not watertight is refused with the file, the key, the line and the counts.
   const std::string mesh_body = "[body]\nshape = \"mesh\"\nfile = \"" + std::string(LEAP_TEST_DATA) +
@@ -235,6 +236,26 @@ TEST(CaseFile, BodyIsCheckedBeforeAnyCompute) {
   EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;
   EXPECT_EQ(error_of("body_fish", tp + replace(replace(mesh_body, "atlantis_dolphin_rest.obj", "blub_fish_low_resolution.obj"),
                                                "scale = 1e-6", "scale = 1e-3")), "");
+  // A body is not mapped across a periodic face: `leap check` and `leap run` refuse one that reaches
+  // across one at the start (the sphere, 4 mm across, in the 1 mm periodic z of kValid; or moved to
+  // 1 mm from the periodic x face), with the key and its line (check_body_start).
+  const auto start_error = [&](const std::string& name, const std::string& text) -> std::string {
+    try {
+      check_body_start(read_case(write_case(name, text)));
+    } catch (const CaseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(start_error("body_slab", slab + sphere), "");  // free-slip z faces
+  const std::string across = start_error("body_across_z", std::string(kValid) + sphere);
+  EXPECT_NE(across.find("[body] position"), std::string::npos) << across;
+  EXPECT_NE(across.find("periodic faces of z"), std::string::npos) << across;
+  EXPECT_NE(across.find("case.toml:"), std::string::npos) << across;
+  const std::string across_x = start_error("body_across_x", tp + replace(sphere, "[0.004, 0.004, 0.0005]", "[0.001, 0.004, 0.0005]"));
+  EXPECT_NE(across_x.find("periodic faces of x"), std::string::npos) << across_x;
+  EXPECT_NE(across_x.find("x from -0.001 to 0.003 m"), std::string::npos) << across_x;
+  EXPECT_EQ(start_error("body_inside_x", tp + replace(sphere, "[0.004, 0.004, 0.0005]", "[0.0021, 0.004, 0.0005]")), "");
   // Velocity (inflow/outflow) faces: normal velocity only.
   const std::string vf = error_of("vface", replace(tp, "x_min = \"periodic\"\nx_max = \"periodic\"",
                                                    "x_min = { type = \"velocity\", velocity = [0.01, 0.001, 0] }\nx_max = \"free_slip\""));
