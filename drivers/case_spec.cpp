@@ -515,14 +515,17 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
 void check_body_start(const CaseSpec& c) {
   if (!c.body) return;
   const BodySpec& b = *c.body;
-  b.kinematics->set_time(0.0);
-  const body::Vec3 c0 = b.kinematics->mass_properties().centroid;
+  // The shape as read: a swimmer's reference (undeformed) surface, which it starts from when its
+  // schedule starts at p = 0 (the paper's). The kinematics is not asked (Swimmer::set_time would
+  // start its clock here, before the body's own start).
+  const body::Shape& shape = *b.shape;
+  const body::Vec3 c0 = shape.mass_properties().centroid;
   const Eigen::Quaterniond q =
       Eigen::Quaterniond(b.orientation[0], b.orientation[1], b.orientation[2], b.orientation[3]).normalized();
   const body::Vec3 x(b.position[0], b.position[1], b.position[2]);
   const auto support = [&](const body::Vec3& d) {  // as ImmersedBody::world_support
     const body::Vec3 db = q.conjugate() * d;
-    return d.dot(x) + b.kinematics->support(db) - db.dot(c0);
+    return d.dot(x) + shape.support(db) - db.dot(c0);
   };
   static const char* axis = "xyz";
   for (int a = 0; a < 3; ++a) {
