@@ -10,6 +10,7 @@
 #include <iostream>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include "case_spec.hpp"
 #include "checkpoint.hpp"
@@ -235,7 +236,20 @@ int run_case(const std::filesystem::path& case_dir, const RunOptions& opt) {
   int stopped_by = 0;
   while (n < sched.total) {
     const auto t0 = Clock::now();
-    model->step();
+    try {
+      model->step();
+    } catch (const std::runtime_error& e) {
+      // A step that cannot finish (CVODE giving up on the body's motion: CV_TOO_MUCH_WORK under a
+      // load that jumps by orders of magnitude) is a blow-up: its message, the fields as the step
+      // left them, the summary; no checkpoint, so the last good one stays.
+      ++n;
+      r.message = fmt::format("blow-up at step {} (t = {:.6g} s): the step failed: {}", n, n * u.dt, e.what());
+      r.status = "blow_up";
+      model->fields(field);
+      last = measure(field, c, u, faces);
+      write_fields(n, n * u.dt);
+      break;
+    }
     stepping += std::chrono::duration<double>(Clock::now() - t0).count();
     ++n;
     const bool series_due = sched.due(n, sched.series_every) || n == sched.total;
