@@ -511,7 +511,6 @@ CaseSpec read_case(const std::filesystem::path& case_dir, const std::vector<std:
   return c;
 }
 
-
 void check_body_start(const CaseSpec& c) {
   if (!c.body) return;
   const BodySpec& b = *c.body;
